@@ -1,0 +1,95 @@
+cmake_minimum_required(VERSION 3.25)
+project(granpress VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRANPRESS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(GRANPRESS_BENCH "Build the benchmarks in bench/" ON)
+
+# Every dependency is a Debian 12 package; a missing one stops configuration with its name.
+# scripts/setup.sh installs them all.
+macro(granpress_require package debian_package)
+  find_package(${package} ${ARGN} QUIET)
+  if(NOT ${package}_FOUND)
+    message(FATAL_ERROR "granpress needs ${package}: install the Debian package '${debian_package}' "
+                        "(as root: bash scripts/setup.sh, or apt-get install ${debian_package})")
+  endif()
+endmacro()
+
+granpress_require(SUNDIALS libsundials-dev)
+granpress_require(Eigen3 libeigen3-dev)
+granpress_require(Boost libboost-dev 1.74)
+granpress_require(GSL libgsl-dev)
+granpress_require(tomlplusplus libtomlplusplus-dev)
+granpress_require(CLI11 libcli11-dev)
+granpress_require(fmt libfmt-dev)
+granpress_require(nlohmann_json nlohmann-json3-dev)
+granpress_require(OpenMP libgomp1)
+granpress_require(Catch2 catch2)
+if(GRANPRESS_BENCH)
+  granpress_require(benchmark libbenchmark-dev)
+endif()
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+if(NOT GNUPLOT_EXECUTABLE)
+  message(WARNING "gnuplot not found (Debian package 'gnuplot-nox'): --plot will fail with a message")
+endif()
+
+set(granpress_warnings -Wall -Wextra -Wpedantic)
+if(GRANPRESS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The library: one glob per layer, so that adding a file to a layer needs no edit here.
+set(granpress_layers core material contact medium dem analysis io)
+set(granpress_sources)
+foreach(layer IN LISTS granpress_layers)
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/granpress/${layer}/*.cpp)
+  list(APPEND granpress_sources ${layer_sources})
+endforeach()
+add_library(granpress_lib STATIC ${granpress_sources})
+set_target_properties(granpress_lib PROPERTIES OUTPUT_NAME granpress)
+target_include_directories(granpress_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(granpress_lib PRIVATE ${granpress_warnings})
+target_link_libraries(granpress_lib PUBLIC
+  SUNDIALS::cvode SUNDIALS::nvecserial Eigen3::Eigen Boost::headers GSL::gsl
+  tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_compile_definitions(granpress_lib PUBLIC
+  GRANPRESS_VERSION="${PROJECT_VERSION}" GRANPRESS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/granpress/cli/*.cpp)
+add_executable(granpress ${cli_sources})
+target_compile_options(granpress PRIVATE ${granpress_warnings})
+target_link_libraries(granpress PRIVATE granpress_lib CLI11::CLI11)
+
+# Tests mirror src/: tests/<layer>/*.cpp, one Catch2 executable. Cases tagged [slow] are
+# registered under the ctest label "slow" and left out of the default run (ctest -LE slow).
+enable_testing()
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+list(FILTER test_sources EXCLUDE REGEX "/tests/fuzz/")
+add_executable(granpress_tests ${test_sources})
+target_compile_options(granpress_tests PRIVATE ${granpress_warnings})
+target_link_libraries(granpress_tests PRIVATE granpress_lib Catch2::Catch2)
+target_compile_definitions(granpress_tests PRIVATE
+  GRANPRESS_BINARY="$<TARGET_FILE:granpress>")
+add_dependencies(granpress_tests granpress)
+include(Catch)
+catch_discover_tests(granpress_tests TEST_SPEC "~[slow]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+catch_discover_tests(granpress_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: "
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES LABELS slow)
+
+if(GRANPRESS_BENCH)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  foreach(source IN LISTS bench_sources)
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_compile_options(${name} PRIVATE ${granpress_warnings})
+    target_link_libraries(${name} PRIVATE granpress_lib benchmark::benchmark)
+  endforeach()
+endif()

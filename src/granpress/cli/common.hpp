@@ -1,0 +1,27 @@
+#pragma once
+// Helpers shared by the subcommands: flags with units, cards, plots.
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "granpress/core/quantity.hpp"
+#include "granpress/io/material_card.hpp"
+
+namespace granpress::cli {
+
+// A flag value with units ("350 um"); InputError naming the flag otherwise.
+double quantity_flag(const std::string& flag, const std::string& text, const Dimension& dimension);
+
+// The model flag's allowed values, from the one registry of laws.
+std::vector<std::string> normal_model_choices();
+NormalModel normal_model_flag(const std::string& text);
+
+// The representative radius of a card's size distribution for single-pair commands: half the
+// Sauter diameter (the monodisperse bed with the same surface per volume).
+double representative_radius(const Material& m);
+
+}  // namespace granpress::cli
+
+namespace granpress::cli::commands {
+void add_contact(CLI::App& app);
+}  // namespace granpress::cli::commands

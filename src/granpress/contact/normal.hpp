@@ -1,0 +1,137 @@
+#pragma once
+// Normal force: Hertz, Thornton–Ning truncated Hertz (seed eqs. 1–5) and the capped law with the
+// maximal plastic overlap δe (seed §2.2, DESIGN 1.2–1.3). Stateless: the history goes in and the
+// updated history comes out. No allocation, no I/O, no virtual call.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+
+#include "granpress/contact/pair.hpp"
+#include "granpress/material/material.hpp"
+
+namespace granpress::contact {
+
+enum class Regime : std::uint8_t { elastic, plastic, unloading, capped, separated };
+
+inline constexpr const char* regime_name(Regime r) {
+    switch (r) {
+    case Regime::elastic: return "elastic";
+    case Regime::plastic: return "plastic";
+    case Regime::unloading: return "unloading";
+    case Regime::capped: return "capped";
+    case Regime::separated: return "separated";
+    }
+    return "?";
+}
+
+// Unloading branch F = (4/3) E* √Rp (δ − δp)^{3/2} of a contact loaded plastically to δm.
+struct UnloadingBranch {
+    double unloading_radius = 0.0;  // Rp
+    double plastic_overlap = 0.0;   // δp: the overlap at which the deformed surfaces just touch
+};
+
+// Per-contact history of the normal law: the largest overlap reached and its unloading branch.
+struct NormalHistory {
+    double max_overlap = 0.0;  // δm
+    UnloadingBranch branch;    // valid once max_overlap > yield overlap
+};
+
+struct NormalLaw {
+    double effective_modulus = 0.0;  // E*
+    double effective_radius = 0.0;   // R*
+    double hertz_coefficient = 0.0;  // (4/3) E* √R*
+    double yield_overlap = std::numeric_limits<double>::infinity();        // δy (∞: Hertz)
+    double yield_force = 0.0;        // Fy
+    double plastic_stiffness = 0.0;  // π Py R*, slope of the plastic line
+    double max_plastic_overlap = std::numeric_limits<double>::infinity();  // δe (∞: no cap)
+    UnloadingBranch cap_branch;      // the branch evaluated at δe
+};
+
+struct NormalState {
+    double force = 0.0;           // N, ≥ 0
+    double stiffness = 0.0;       // dF/dδ along the current branch (the plastic slope when yielding)
+    double contact_radius = 0.0;  // a of the current branch; the elastic stiffness is 2E*a
+    Regime regime = Regime::separated;
+    NormalHistory history;
+};
+
+// Unloading branch from δm on the plastic line, by the identities of DESIGN 1.2 with x = δm/δy:
+// Rp = R* 2x^{3/2}/(3x−1), δm − δp = δy (3x−1)/(2√x). No cube roots needed.
+inline UnloadingBranch unloading_branch(const NormalLaw& law, double max_overlap) {
+    const double x = max_overlap / law.yield_overlap;
+    const double sqrt_x = std::sqrt(x);
+    return {law.effective_radius * 2.0 * x * sqrt_x / (3.0 * x - 1.0),
+            max_overlap - law.yield_overlap * (3.0 * x - 1.0) / (2.0 * sqrt_x)};
+}
+
+inline NormalLaw make_normal_law(const PairProperties& pair, NormalModel model) {
+    NormalLaw law;
+    law.effective_modulus = pair.effective_modulus;
+    law.effective_radius = pair.effective_radius;
+    law.hertz_coefficient = (4.0 / 3.0) * pair.effective_modulus * std::sqrt(pair.effective_radius);
+    if (model == NormalModel::hertz) return law;
+    const double ratio = std::numbers::pi * pair.yield_pressure / (2.0 * pair.effective_modulus);
+    law.yield_overlap = ratio * ratio * pair.effective_radius;  // seed eq. 2
+    law.yield_force = law.hertz_coefficient * law.yield_overlap * std::sqrt(law.yield_overlap);
+    law.plastic_stiffness = std::numbers::pi * pair.yield_pressure * pair.effective_radius;  // seed eq. 3
+    if (model == NormalModel::thornton_ning_capped && pair.max_plastic_overlap > law.yield_overlap) {
+        law.max_plastic_overlap = pair.max_plastic_overlap;
+        law.cap_branch = unloading_branch(law, law.max_plastic_overlap);
+    } else if (model == NormalModel::thornton_ning_capped) {
+        law.max_plastic_overlap = law.yield_overlap;  // δe = δy: plain Hertz (DESIGN 1.3)
+        law.cap_branch = {law.effective_radius, 0.0};
+    }
+    return law;
+}
+
+namespace detail {
+inline NormalState on_branch(const NormalLaw& law, const UnloadingBranch& b, double overlap, Regime regime,
+                             const NormalHistory& history) {
+    const double stretch = overlap - b.plastic_overlap;
+    if (stretch <= 0.0) return {0.0, 0.0, 0.0, Regime::separated, history};
+    const double a = std::sqrt(b.unloading_radius * stretch);
+    const double stiffness = 2.0 * law.effective_modulus * a;
+    return {(2.0 / 3.0) * stiffness * stretch, stiffness, a, regime, history};  // seed eq. 4
+}
+}  // namespace detail
+
+inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const NormalHistory& history) {
+    NormalHistory h = history;
+    if (overlap > h.max_overlap) {  // virgin loading, or reloading past δm
+        h.max_overlap = overlap;
+        if (overlap <= law.yield_overlap) {  // seed eq. 1
+            const double a = std::sqrt(law.effective_radius * overlap);
+            const double stiffness = 2.0 * law.effective_modulus * a;
+            return {(2.0 / 3.0) * stiffness * overlap, stiffness, a, Regime::elastic, h};
+        }
+        if (overlap <= law.max_plastic_overlap) {  // seed eq. 3
+            h.branch = unloading_branch(law, overlap);
+            return {law.yield_force + law.plastic_stiffness * (overlap - law.yield_overlap),
+                    law.plastic_stiffness, std::sqrt(law.effective_radius * overlap), Regime::plastic, h};
+        }
+        h.branch = law.cap_branch;  // past δe: the unloading law of δe for loading too (seed §2.2)
+        return detail::on_branch(law, h.branch, overlap, Regime::capped, h);
+    }
+    if (overlap <= 0.0 && h.max_overlap <= law.yield_overlap) return {0.0, 0.0, 0.0, Regime::separated, h};
+    if (h.max_overlap <= law.yield_overlap) {
+        const double a = std::sqrt(law.effective_radius * overlap);
+        const double stiffness = 2.0 * law.effective_modulus * a;
+        return {(2.0 / 3.0) * stiffness * overlap, stiffness, a, Regime::elastic, h};
+    }
+    const Regime regime = h.max_overlap >= law.max_plastic_overlap ? Regime::capped : Regime::unloading;
+    return detail::on_branch(law, h.branch, overlap, regime, h);
+}
+
+// The overlap at which the deformed surfaces touch (0 for a contact that never yielded).
+inline double touching_overlap(const NormalLaw& law, const NormalHistory& h) {
+    return h.max_overlap > law.yield_overlap ? h.branch.plastic_overlap : 0.0;
+}
+
+// A separated contact forgets its history once its surfaces are apart by more than g_hist
+// (DESIGN 1.2): a physical distance, never the neighbour-list skin.
+inline bool history_expired(const NormalLaw& law, const NormalHistory& h, double overlap, double history_gap) {
+    return overlap < touching_overlap(law, h) - history_gap;
+}
+
+}  // namespace granpress::contact

@@ -1,0 +1,85 @@
+#pragma once
+// Pair properties of a contact (DESIGN 1.1): particle–particle, particle–flat punch and
+// particle–concave die wall. Walls are rigid (E → ∞, R → ∞ for a punch).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "granpress/material/material.hpp"
+
+namespace granpress::contact {
+
+struct PairProperties {
+    double effective_radius = 0.0;         // R*, m
+    double effective_modulus = 0.0;        // E*, Pa
+    double effective_shear_modulus = 0.0;  // G*, Pa
+    double effective_mass = 0.0;           // m*, kg (from the true density)
+    double yield_pressure = 0.0;           // Py of the softer partner, Pa
+    double max_plastic_overlap = std::numeric_limits<double>::infinity();  // δe, m
+    double sliding_friction = 0.0;         // μs (μw for walls)
+    double rolling_friction = 0.0;         // μr, dimensionless
+    double history_gap = 0.0;              // g_hist, m
+};
+
+inline double sphere_mass(const Material& m, double radius) {
+    return m.true_density * (4.0 / 3.0) * std::numbers::pi * radius * radius * radius;
+}
+
+namespace detail {
+inline double modulus_term(const Material& m) {
+    return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.young_modulus;
+}
+inline double shear_term(const Material& m) { return (2.0 - m.poisson_ratio) / m.shear_modulus(); }
+
+// A rigid wall indents only the particle: its plastic limit is the particle's own (DESIGN 1.3).
+inline PairProperties wall_pair(const Material& m, double radius, double effective_radius) {
+    PairProperties p;
+    p.effective_radius = effective_radius;
+    p.effective_modulus = 1.0 / modulus_term(m);
+    p.effective_shear_modulus = 1.0 / shear_term(m);
+    p.effective_mass = sphere_mass(m, radius);
+    p.yield_pressure = m.yield_pressure;
+    p.max_plastic_overlap = m.delta_e_rule == DeltaERule::per_particle
+                                ? m.max_plastic_indentation_ratio * radius
+                                : m.max_plastic_indentation_ratio * effective_radius;
+    p.sliding_friction = m.wall_friction;
+    p.rolling_friction = m.rolling_friction;
+    p.history_gap = m.history_gap_ratio * effective_radius;
+    return p;
+}
+}  // namespace detail
+
+inline PairProperties particle_pair(const Material& a, double radius_a, const Material& b, double radius_b) {
+    PairProperties p;
+    p.effective_radius = radius_a * radius_b / (radius_a + radius_b);
+    p.effective_modulus = 1.0 / (detail::modulus_term(a) + detail::modulus_term(b));
+    p.effective_shear_modulus = 1.0 / (detail::shear_term(a) + detail::shear_term(b));
+    const double ma = sphere_mass(a, radius_a), mb = sphere_mass(b, radius_b);
+    p.effective_mass = ma * mb / (ma + mb);
+    p.yield_pressure = std::min(a.yield_pressure, b.yield_pressure);  // the softer one yields first
+    // Both granules are indented about equally, so the smaller limit binds (DESIGN 1.3).
+    p.max_plastic_overlap =
+        a.delta_e_rule == DeltaERule::per_particle
+            ? 2.0 * std::min(a.max_plastic_indentation_ratio * radius_a,
+                             b.max_plastic_indentation_ratio * radius_b)
+            : std::min(a.max_plastic_indentation_ratio, b.max_plastic_indentation_ratio) * p.effective_radius;
+    // Dissimilar surfaces: the mean coefficient (a documented choice, README "Mixtures").
+    p.sliding_friction = 0.5 * (a.sliding_friction + b.sliding_friction);
+    p.rolling_friction = 0.5 * (a.rolling_friction + b.rolling_friction);
+    p.history_gap = 0.5 * (a.history_gap_ratio + b.history_gap_ratio) * p.effective_radius;
+    return p;
+}
+
+// Flat punch face: R* = R1.
+inline PairProperties particle_flat_wall(const Material& m, double radius) {
+    return detail::wall_pair(m, radius, radius);
+}
+
+// Inside a cylinder of radius Rd the surface has relative radii R1·Rd/(Rd−R1) and R1; their
+// geometric mean is R* = R1/√(1 − R1/Rd) (DESIGN 1.1; 1/R1 − 1/Rd would be a spherical cavity).
+inline PairProperties particle_die_wall(const Material& m, double radius, double die_radius) {
+    return detail::wall_pair(m, radius, radius / std::sqrt(1.0 - radius / die_radius));
+}
+
+}  // namespace granpress::contact

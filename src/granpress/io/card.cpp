@@ -1,0 +1,240 @@
+#include "granpress/io/card.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "granpress/core/error.hpp"
+
+namespace granpress::io {
+
+bool Range::contains(double v) const {
+    if (!std::isfinite(v)) return false;
+    const bool above = min_inclusive ? v >= min : v > min;
+    const bool below = max_inclusive ? v <= max : v < max;
+    return above && below;
+}
+
+std::string Range::describe(const Dimension& d) const {
+    auto show = [&](double v) {
+        const std::string unit = d == dim::none ? "" : (d == dim::pressure ? " Pa" : d == dim::length ? " m"
+                                                        : d == dim::density ? " kg/m3" : d == dim::time ? " s"
+                                                        : d == dim::speed ? " m/s" : " (SI)");
+        return fmt::format("{:g}{}", v, unit);
+    };
+    const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
+    if (has_min && has_max)
+        return fmt::format("{}{}, {}{}", min_inclusive ? "[" : "(", show(min), show(max), max_inclusive ? "]" : ")");
+    if (has_min) return fmt::format("{} {}", min_inclusive ? ">=" : ">", show(min));
+    if (has_max) return fmt::format("{} {}", max_inclusive ? "<=" : "<", show(max));
+    return "any finite value";
+}
+
+CardTable::CardTable(std::shared_ptr<const toml::table> document, const toml::table* table, std::string file,
+                     std::string section)
+    : document_(std::move(document)), table_(table), file_(std::move(file)), section_(std::move(section)),
+      consumed_(std::make_shared<std::set<std::string>>()) {}
+
+const toml::node* CardTable::node(std::string_view key) const {
+    consumed_->insert(std::string(key));
+    return table_->get(key);
+}
+
+bool CardTable::has(std::string_view key) const { return table_->contains(key); }
+
+std::string CardTable::where(std::string_view key) const {
+    const toml::node* n = table_->get(key);
+    const auto& source = n ? n->source() : table_->source();
+    if (source.begin.line == 0) return file_;
+    return fmt::format("{}:{}", file_, source.begin.line);
+}
+
+void CardTable::fail(std::string_view key, const std::string& message) const {
+    const std::string qualified = section_.empty() ? std::string(key) : section_ + "." + std::string(key);
+    throw InputError(fmt::format("{}: key '{}': {}", where(key), qualified, message));
+}
+
+double CardTable::to_quantity(std::string_view key, const toml::node& n, const Dimension& dimension,
+                              const Range& range) const {
+    double value = 0.0;
+    if (auto s = n.as_string()) {
+        try {
+            value = parse_quantity_as(s->get(), dimension);
+        } catch (const InputError& e) {
+            fail(key, e.what());
+        }
+    } else if (auto i = n.as_integer()) {
+        value = static_cast<double>(i->get());
+    } else if (auto f = n.as_floating_point()) {
+        value = f->get();
+    } else {
+        fail(key, fmt::format("expected a {} (a number in SI or a string such as {})", dimension_name(dimension),
+                              example_units(dimension)));
+    }
+    if (!std::isfinite(value)) fail(key, "must be finite (NaN and inf are not allowed)");
+    if (!range.contains(value))
+        fail(key, fmt::format("value {:g} is outside the allowed range {}", value, range.describe(dimension)));
+    return value;
+}
+
+double CardTable::quantity(std::string_view key, const Dimension& dimension, const Range& range) const {
+    const toml::node* n = node(key);
+    if (!n)
+        fail(key, fmt::format("missing (a {} in {})", dimension_name(dimension), range.describe(dimension)));
+    return to_quantity(key, *n, dimension, range);
+}
+
+std::optional<double> CardTable::optional_quantity(std::string_view key, const Dimension& dimension,
+                                                   const Range& range) const {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    return to_quantity(key, *n, dimension, range);
+}
+
+std::vector<double> CardTable::quantity_list(std::string_view key, const Dimension& dimension,
+                                             const Range& range) const {
+    const toml::node* n = node(key);
+    if (!n) fail(key, "missing (a list)");
+    const toml::array* a = n->as_array();
+    if (!a) return {to_quantity(key, *n, dimension, range)};
+    std::vector<double> out;
+    for (const toml::node& item : *a) out.push_back(to_quantity(key, item, dimension, range));
+    return out;
+}
+
+std::optional<long> CardTable::optional_integer(std::string_view key, long min, long max) const {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    const auto* i = n->as_integer();
+    if (!i) fail(key, fmt::format("expected an integer in [{}, {}]", min, max));
+    const long v = static_cast<long>(i->get());
+    if (v < min || v > max) fail(key, fmt::format("value {} is outside the allowed range [{}, {}]", v, min, max));
+    return v;
+}
+
+long CardTable::integer(std::string_view key, long min, long max) const {
+    if (!has(key)) fail(key, fmt::format("missing (an integer in [{}, {}])", min, max));
+    return *optional_integer(key, min, max);
+}
+
+std::optional<std::string> CardTable::optional_string(std::string_view key,
+                                                      const std::vector<std::string>& allowed) const {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    const auto* s = n->as_string();
+    if (!s) fail(key, "expected a string");
+    std::string v = s->get();
+    if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+        std::string list;
+        for (auto& a : allowed) list += (list.empty() ? "" : ", ") + ('"' + a + '"');
+        const std::string near = closest_match(v, allowed);
+        fail(key, fmt::format("\"{}\" is not one of {}{}", v, list,
+                              near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near)));
+    }
+    return v;
+}
+
+std::string CardTable::string(std::string_view key, const std::vector<std::string>& allowed) const {
+    if (!has(key)) {
+        node(key);
+        fail(key, "missing (a string)");
+    }
+    return *optional_string(key, allowed);
+}
+
+std::optional<bool> CardTable::optional_boolean(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    const auto* b = n->as_boolean();
+    if (!b) fail(key, "expected true or false");
+    return b->get();
+}
+
+std::optional<CardTable> CardTable::subtable(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    const toml::table* t = n->as_table();
+    if (!t) fail(key, "expected a table ([" + std::string(key) + "])");
+    return CardTable(document_, t, file_, section_.empty() ? std::string(key) : section_ + "." + std::string(key));
+}
+
+std::vector<CardTable> CardTable::table_array(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (!n) return {};
+    const toml::array* a = n->as_array();
+    if (!a || !a->is_array_of_tables()) fail(key, "expected an array of tables ([[" + std::string(key) + "]])");
+    std::vector<CardTable> out;
+    std::size_t index = 0;
+    for (const toml::node& item : *a)
+        out.emplace_back(document_, item.as_table(), file_,
+                         fmt::format("{}{}[{}]", section_.empty() ? "" : section_ + ".", key, index++));
+    return out;
+}
+
+std::vector<std::string> CardTable::keys() const {
+    std::vector<std::string> out;
+    for (auto&& [k, v] : *table_) out.emplace_back(k.str());
+    return out;
+}
+
+void CardTable::finish() const {
+    std::vector<std::string> known(consumed_->begin(), consumed_->end());
+    for (auto&& [k, v] : *table_) {
+        const std::string key(k.str());
+        if (consumed_->count(key)) continue;
+        const std::string near = closest_match(key, known);
+        fail(key, "unknown key" + (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+    }
+}
+
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+    std::string best;
+    std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+    for (const std::string& c : candidates) {
+        std::vector<std::size_t> row(c.size() + 1);
+        for (std::size_t j = 0; j <= c.size(); ++j) row[j] = j;
+        for (std::size_t i = 1; i <= word.size(); ++i) {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= c.size(); ++j) {
+                const std::size_t above = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (word[i - 1] == c[j - 1] ? 0 : 1)});
+                diagonal = above;
+            }
+        }
+        if (row[c.size()] < best_distance) {
+            best_distance = row[c.size()];
+            best = c;
+        }
+    }
+    return best;
+}
+
+namespace {
+CardTable parse(std::string_view text, const std::string& name) {
+    try {
+        auto document = std::make_shared<toml::table>(toml::parse(text, name));
+        const toml::table* root = document.get();
+        return CardTable(std::move(document), root, name, "");
+    } catch (const toml::parse_error& e) {
+        const auto& where = e.source().begin;
+        throw InputError(fmt::format("{}:{}:{}: malformed TOML: {}", name, where.line, where.column, e.description()));
+    }
+}
+}  // namespace
+
+CardTable load_card(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open card (no such file or not readable)", path));
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse(text.str(), path);
+}
+
+CardTable parse_card(std::string_view text, const std::string& name) { return parse(text, name); }
+
+}  // namespace granpress::io
