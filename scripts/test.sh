@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The tests: install what is missing, build and run the default test suite (slow DEM cases,
+# labelled "slow", are left out; run them with: ctest --test-dir build -L slow).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+ctest --test-dir build -LE slow -j2 --output-on-failure

@@ -1,0 +1,52 @@
+// Pair properties (DESIGN 1.1) and the per-particle δe rule (DESIGN 1.3).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "granpress/contact/pair.hpp"
+#include "random_materials.hpp"
+
+using namespace granpress;
+using namespace granpress::contact;
+using Catch::Matchers::WithinRel;
+
+TEST_CASE("Effective radius, modulus and mass of particle-particle, punch and die-wall contacts", "[contact]") {
+    test::RandomMaterials random;
+    for (int i = 0; i < 200; ++i) {
+        Material a = random.material(), b = random.material();
+        const double ra = random.radius(), rb = random.radius();
+        const auto p = particle_pair(a, ra, b, rb);
+        REQUIRE_THAT(1.0 / p.effective_radius, WithinRel(1.0 / ra + 1.0 / rb, 1e-14));
+        const double inv_e = (1 - a.poisson_ratio * a.poisson_ratio) / a.young_modulus +
+                             (1 - b.poisson_ratio * b.poisson_ratio) / b.young_modulus;
+        REQUIRE_THAT(1.0 / p.effective_modulus, WithinRel(inv_e, 1e-14));
+        const double inv_g = (2 - a.poisson_ratio) / a.shear_modulus() + (2 - b.poisson_ratio) / b.shear_modulus();
+        REQUIRE_THAT(1.0 / p.effective_shear_modulus, WithinRel(inv_g, 1e-14));
+        REQUIRE(p.yield_pressure == std::min(a.yield_pressure, b.yield_pressure));
+        const double ma = sphere_mass(a, ra), mb = sphere_mass(b, rb);
+        REQUIRE_THAT(p.effective_mass, WithinRel(ma * mb / (ma + mb), 1e-14));
+        REQUIRE_THAT(p.max_plastic_overlap, WithinRel(2.0 * std::min(a.max_plastic_indentation_ratio * ra,
+                                                                     b.max_plastic_indentation_ratio * rb), 1e-14));
+
+        const auto punch = particle_flat_wall(a, ra);
+        REQUIRE(punch.effective_radius == ra);
+        REQUIRE_THAT(punch.effective_modulus, WithinRel(a.young_modulus / (1 - a.poisson_ratio * a.poisson_ratio), 1e-14));
+        REQUIRE(punch.effective_mass == sphere_mass(a, ra));
+        REQUIRE(punch.sliding_friction == a.wall_friction);
+        REQUIRE_THAT(punch.max_plastic_overlap, WithinRel(a.max_plastic_indentation_ratio * ra, 1e-14));
+
+        // Concave cylinder: geometric mean of the principal relative radii R·Rd/(Rd−R) and R.
+        const double rd = ra * random.uniform(3.0, 100.0);
+        const auto die = particle_die_wall(a, ra, rd);
+        REQUIRE_THAT(die.effective_radius, WithinRel(std::sqrt(ra * rd / (rd - ra) * ra), 1e-14));
+        REQUIRE(die.effective_radius > ra);
+        REQUIRE_THAT(die.max_plastic_overlap, WithinRel(a.max_plastic_indentation_ratio * ra, 1e-14));
+
+        a.delta_e_rule = DeltaERule::effective_radius;
+        REQUIRE_THAT(particle_flat_wall(a, ra).max_plastic_overlap,
+                     WithinRel(a.max_plastic_indentation_ratio * ra, 1e-14));
+        // Equal spheres: the effective-radius rule gives κe R/2, the per-particle rule 2κe R.
+        const auto same = particle_pair(a, ra, a, ra);
+        REQUIRE_THAT(same.max_plastic_overlap, WithinRel(0.5 * a.max_plastic_indentation_ratio * ra, 1e-14));
+    }
+}
