@@ -11,6 +11,7 @@ endif()
 
 option(GRANPRESS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GRANPRESS_BENCH "Build the benchmarks in bench/" ON)
+option(GRANPRESS_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 # Every dependency is a Debian 12 package; a missing one stops configuration with its name.
 # scripts/setup.sh installs them all.
@@ -44,6 +45,9 @@ set(granpress_warnings -Wall -Wextra -Wpedantic)
 if(GRANPRESS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GRANPRESS_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation for libFuzzer
 endif()
 
 # The library: one glob per layer, so that adding a file to a layer needs no edit here.
@@ -91,5 +95,17 @@ if(GRANPRESS_BENCH)
     add_executable(${name} ${source})
     target_compile_options(${name} PRIVATE ${granpress_warnings})
     target_link_libraries(${name} PRIVATE granpress_lib benchmark::benchmark)
+  endforeach()
+endif()
+
+# Fuzz targets (issue 7): configure a separate build with clang and -DGRANPRESS_FUZZ=ON.
+if(GRANPRESS_FUZZ)
+  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp)
+  foreach(source IN LISTS fuzz_sources)
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${name} PRIVATE granpress_lib)
   endforeach()
 endif()

@@ -56,8 +56,9 @@ void apply_factor(std::string_view whole, std::string_view factor, int sign, Qua
     int power = 1;
     if (!power_text.empty()) {
         auto [ptr, ec] = std::from_chars(power_text.data(), power_text.data() + power_text.size(), power);
-        if (ec != std::errc() || ptr != power_text.data() + power_text.size() || power == 0)
-            fail(whole, "bad power in unit \"" + std::string(factor) + "\"");
+        if (ec != std::errc() || ptr != power_text.data() + power_text.size() || power == 0 || power < -4 ||
+            power > 4)
+            fail(whole, "bad power in unit \"" + std::string(factor) + "\" (an integer from -4 to 4)");
     }
     for (const Unit& u : units) {
         if (u.symbol == symbol) {
