@@ -44,6 +44,8 @@ endif()
 set(granpress_warnings -Wall -Wextra -Wpedantic)
 if(GRANPRESS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false positives inside libstdc++'s <regex> (used by CLI11) under ASan.
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(GRANPRESS_FUZZ)

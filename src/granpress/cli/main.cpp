@@ -8,14 +8,17 @@
 
 #include "granpress/cli/common.hpp"
 #include "granpress/core/error.hpp"
+#include "granpress/core/interrupt.hpp"
 
 int main(int argc, char** argv) {
     using namespace granpress;
     CLI::App app{"granpress " GRANPRESS_VERSION
                  ": pressure–density curves of granule beds in a die (effective medium and DEM)"};
     app.require_subcommand(1);
+    install_interrupt_handlers();
     app.set_version_flag("--version", GRANPRESS_VERSION);
     cli::commands::add_contact(app);
+    cli::commands::add_fit(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
