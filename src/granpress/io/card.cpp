@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -61,11 +62,12 @@ void CardTable::fail(std::string_view key, const std::string& message) const {
 double CardTable::to_quantity(std::string_view key, const toml::node& n, const Dimension& dimension,
                               const Range& range) const {
     double value = 0.0;
+    const std::string allowed = fmt::format("allowed: a {} in {}", dimension_name(dimension), range.describe(dimension));
     if (auto s = n.as_string()) {
         try {
             value = parse_quantity_as(s->get(), dimension);
         } catch (const InputError& e) {
-            fail(key, e.what());
+            fail(key, fmt::format("{} ({})", e.what(), allowed));
         }
     } else if (auto i = n.as_integer()) {
         value = static_cast<double>(i->get());
@@ -75,7 +77,7 @@ double CardTable::to_quantity(std::string_view key, const toml::node& n, const D
         fail(key, fmt::format("expected a {} (a number in SI or a string such as {})", dimension_name(dimension),
                               example_units(dimension)));
     }
-    if (!std::isfinite(value)) fail(key, "must be finite (NaN and inf are not allowed)");
+    if (!std::isfinite(value)) fail(key, fmt::format("must be finite, NaN and inf are not allowed ({})", allowed));
     if (!range.contains(value))
         fail(key, fmt::format("value {:g} is outside the allowed range {}", value, range.describe(dimension)));
     return value;
@@ -84,7 +86,7 @@ double CardTable::to_quantity(std::string_view key, const toml::node& n, const D
 double CardTable::quantity(std::string_view key, const Dimension& dimension, const Range& range) const {
     const toml::node* n = node(key);
     if (!n)
-        fail(key, fmt::format("missing (a {} in {})", dimension_name(dimension), range.describe(dimension)));
+        fail_missing(key, fmt::format("a {} in {}", dimension_name(dimension), range.describe(dimension)));
     return to_quantity(key, *n, dimension, range);
 }
 
@@ -98,7 +100,7 @@ std::optional<double> CardTable::optional_quantity(std::string_view key, const D
 std::vector<double> CardTable::quantity_list(std::string_view key, const Dimension& dimension,
                                              const Range& range) const {
     const toml::node* n = node(key);
-    if (!n) fail(key, "missing (a list)");
+    if (!n) fail_missing(key, fmt::format("a list of {} in {}", dimension_name(dimension), range.describe(dimension)));
     const toml::array* a = n->as_array();
     if (!a) return {to_quantity(key, *n, dimension, range)};
     std::vector<double> out;
@@ -117,7 +119,10 @@ std::optional<long> CardTable::optional_integer(std::string_view key, long min, 
 }
 
 long CardTable::integer(std::string_view key, long min, long max) const {
-    if (!has(key)) fail(key, fmt::format("missing (an integer in [{}, {}])", min, max));
+    if (!has(key)) {
+        node(key);
+        fail_missing(key, fmt::format("an integer in [{}, {}]", min, max));
+    }
     return *optional_integer(key, min, max);
 }
 
@@ -141,7 +146,9 @@ std::optional<std::string> CardTable::optional_string(std::string_view key,
 std::string CardTable::string(std::string_view key, const std::vector<std::string>& allowed) const {
     if (!has(key)) {
         node(key);
-        fail(key, "missing (a string)");
+        std::string what = "a string";
+        for (auto& a : allowed) what += (what == "a string" ? ": one of " : ", ") + ('"' + a + '"');
+        fail_missing(key, what);
     }
     return *optional_string(key, allowed);
 }
@@ -179,6 +186,20 @@ std::vector<std::string> CardTable::keys() const {
     std::vector<std::string> out;
     for (auto&& [k, v] : *table_) out.emplace_back(k.str());
     return out;
+}
+
+void CardTable::fail_missing(std::string_view key, const std::string& expected) const {
+    // A misspelt required key shows up here first, before finish() could call it unknown.
+    std::vector<std::string> unread;
+    for (auto&& [k, v] : *table_)
+        if (!consumed_->count(std::string(k.str()))) unread.emplace_back(k.str());
+    std::string hint;
+    for (const std::string& u : unread) {
+        if (closest_match(u, {std::string(key)}).empty()) continue;
+        hint = fmt::format("; is '{}' on line {} a misspelling of it?", u, table_->get(u)->source().begin.line);
+        break;
+    }
+    fail(key, fmt::format("missing ({}){}", expected, hint));
 }
 
 void CardTable::finish() const {
@@ -228,10 +249,14 @@ CardTable parse(std::string_view text, const std::string& name) {
 }  // namespace
 
 CardTable load_card(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(fmt::format("{}: cannot open card (this is a directory, not a TOML file)", path));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open card (no such file or not readable)", path));
     std::ostringstream text;
     text << in.rdbuf();
+    if (in.bad()) throw InputError(fmt::format("{}: cannot read card (read error)", path));
     return parse(text.str(), path);
 }
 

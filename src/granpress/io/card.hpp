@@ -72,6 +72,8 @@ public:
     // Throws for the first key of this table that nothing read: an unknown key.
     void finish() const;
     [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+    // "missing (<expected>)", with a hint when an unread key of the table looks like a misspelling.
+    [[noreturn]] void fail_missing(std::string_view key, const std::string& expected) const;
     std::string where(std::string_view key) const;  // "file:line" of the key (or of the table)
 
 private:

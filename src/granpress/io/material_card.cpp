@@ -50,15 +50,16 @@ SizeDistribution read_size(const CardTable& size) {
 
 }  // namespace
 
-void check_cap_against_yield(const Material& m, const std::string& where, double die_diameter) {
+void check_cap_against_yield(const Material& m, const std::string& where, double die_diameter,
+                             const std::string& key) {
     if (m.yield_pressure <= 0.0) return;
     auto check = [&](const contact::PairProperties& pair, const std::string& what) {
         const auto law = contact::make_normal_law(pair, NormalModel::thornton_ning);
         if (pair.max_plastic_overlap < law.yield_overlap * (1.0 - 1e-12))
             throw InputError(fmt::format(
-                "{}: key 'max_plastic_indentation_ratio': κe = {:g} gives δe = {:.4g} m below the yield overlap "
+                "{}: key '{}': κe = {:g} gives δe = {:.4g} m below the yield overlap "
                 "δy = {:.4g} m for {}; κe must be at least {:.4g} (δe = δy is plain Hertz)",
-                where, m.max_plastic_indentation_ratio, pair.max_plastic_overlap, law.yield_overlap, what,
+                where, key, m.max_plastic_indentation_ratio, pair.max_plastic_overlap, law.yield_overlap, what,
                 m.max_plastic_indentation_ratio * law.yield_overlap / pair.max_plastic_overlap));
     };
     const double small = 0.5 * m.size.smallest(), large = 0.5 * m.size.largest();
@@ -123,20 +124,26 @@ MaterialCard read_material_card(const CardTable& card) {
     if (!provenance) card.fail("provenance", "missing table [provenance]: say where each value comes from, or \"assumed\"");
     for (const std::string& key : provenance->keys()) {
         const std::string note = provenance->string(key);
-        if (note.empty()) provenance->fail(key, "empty provenance: give a source or \"assumed\"");
+        if (note.find_first_not_of(" \t") == std::string::npos)
+            provenance->fail(key, "empty provenance: give a source or \"assumed\"");
         out.provenance[key] = note;
     }
-    for (const char* key : {"young_modulus", "poisson_ratio", "yield_pressure", "true_density", "sliding_friction",
-                            "rolling_friction", "wall_friction", "size"}) {
+    auto require = [&](const char* key) {
         if (!out.provenance.count(key)) provenance->fail(key, "missing: every value needs its source or \"assumed\"");
-    }
+    };
+    for (const char* key : {"young_modulus", "poisson_ratio", "yield_pressure", "true_density", "sliding_friction",
+                            "rolling_friction", "wall_friction", "size"})
+        require(key);
     const char* cap_key = direct ? "max_plastic_indentation_ratio" : "intragranular_porosity";
-    if (!out.provenance.count(cap_key)) provenance->fail(cap_key, "missing: every value needs its source or \"assumed\"");
+    require(cap_key);
+    // Optional values, once set, need their provenance like the required ones.
+    if (card.has("history_gap_ratio")) require("history_gap_ratio");
+    if (!direct && card.has("pore_exhaustion_coordination")) require("pore_exhaustion_coordination");
     for (const auto& [key, note] : out.provenance)
         if (key != "size" && !card.has(key)) provenance->fail(key, "provenance for a key the card does not set");
 
     card.finish();
-    check_cap_against_yield(m, card.where("max_plastic_indentation_ratio"));
+    check_cap_against_yield(m, card.where(cap_key), 0.0, cap_key);
     return out;
 }
 

@@ -19,7 +19,9 @@ MaterialCard load_material_card(const std::string& path);
 MaterialCard read_material_card(const CardTable& card);
 
 // δe ≥ δy for every contact type the material can form: particle–particle over its size range,
-// particle–punch and (when die_diameter > 0) particle–die wall. Throws InputError naming the case.
-void check_cap_against_yield(const Material& m, const std::string& where, double die_diameter = 0.0);
+// particle–punch and (when die_diameter > 0) particle–die wall. Throws InputError naming the case;
+// `key` is the card key that set κe (max_plastic_indentation_ratio or intragranular_porosity).
+void check_cap_against_yield(const Material& m, const std::string& where, double die_diameter = 0.0,
+                             const std::string& key = "max_plastic_indentation_ratio");
 
 }  // namespace granpress::io
