@@ -140,6 +140,15 @@ TEST_CASE("missing keys name the key, the expected value and a likely misspellin
     CHECK(error_of([&] { card.integer("count", 1, 9); }) == "miss.toml:1: key 'count': missing (an integer in [1, 9])");
     CHECK_THAT(error_of([&] { card.string("shape", {"a", "b"}); }),
                Catch::Contains("key 'shape': missing (a string: one of \"a\", \"b\")"));
+    // Only a one-edit typo is suggested (a swap of neighbours counts as one); other unread keys
+    // are real keys read later, not misspellings.
+    const CardTable swapped = parse_card("yeild_pressure = 1\nmax_diameter = 2\nrolling_friction = 0\n", "swap.toml");
+    CHECK_THAT(error_of([&] { swapped.quantity("yield_pressure", dim::pressure, Range::positive()); }),
+               Catch::Contains("'yeild_pressure' on line 1 a misspelling"));
+    CHECK(error_of([&] { swapped.quantity("min_diameter", dim::length, Range::positive()); }) ==
+          "swap.toml:1: key 'min_diameter': missing (a length in > 0 m)");
+    CHECK(error_of([&] { swapped.number("sliding_friction", Range::closed(0, 10)); }) ==
+          "swap.toml:1: key 'sliding_friction': missing (a dimensionless number in [0, 10])");
     const CardTable section = parse_card("x = 1\n\n[size]\nd = 1\n", "sec.toml");
     const auto size = section.subtable("size");
     // A key missing from a section points at the section header.

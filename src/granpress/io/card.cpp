@@ -188,14 +188,32 @@ std::vector<std::string> CardTable::keys() const {
     return out;
 }
 
+namespace {
+// Optimal-string-alignment distance: Levenshtein with transposition of neighbours as one edit.
+std::size_t typo_distance(std::string_view a, std::string_view b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[a.size()][b.size()];
+}
+}  // namespace
+
 void CardTable::fail_missing(std::string_view key, const std::string& expected) const {
     // A misspelt required key shows up here first, before finish() could call it unknown.
     std::vector<std::string> unread;
     for (auto&& [k, v] : *table_)
         if (!consumed_->count(std::string(k.str()))) unread.emplace_back(k.str());
+    // Only a one-edit typo counts (a swap of neighbours included): "min_diameter" and
+    // "max_diameter" are both real keys, not misspellings of each other.
     std::string hint;
     for (const std::string& u : unread) {
-        if (closest_match(u, {std::string(key)}).empty()) continue;
+        if (typo_distance(u, key) > 1) continue;
         hint = fmt::format("; is '{}' on line {} a misspelling of it?", u, table_->get(u)->source().begin.line);
         break;
     }
