@@ -34,6 +34,8 @@ std::vector<double> parse_waypoints(const std::string& text) {
 }
 
 void run(const ContactOptions& o) {
+    // Flag combinations first, before any output is written.
+    if (!o.plot.empty() && o.out.empty()) throw InputError("option --plot needs --out (the plot reads the CSV)");
     const io::MaterialCard card = io::load_material_card(o.material);
     const Material& m = card.material;
     const double radius = o.radius.empty() ? representative_radius(m) : quantity_flag("--radius", o.radius, dim::length);
@@ -71,7 +73,6 @@ void run(const ContactOptions& o) {
         fmt::print("  wrote {}\n", o.out);
     }
     if (!o.plot.empty()) {
-        if (o.out.empty()) throw InputError("option --plot needs --out (the plot reads the CSV)");
         io::plot_png({o.plot, fmt::format("{}: {} law, {} contact, R = {:.0f} um", m.name, o.model, o.against, radius * 1e6),
                       "overlap (um)", "normal force (mN)",
                       {{o.out, "overlap_m", "force_N", "force", 1e6, 1e3, "", ""}}, false});
