@@ -117,7 +117,9 @@ TEST_CASE("granpress contact: bad cards exit 2 with one line naming file, line, 
     check_bad_card(scratch, "nanstr.toml", edited("\"1560 kg/m3\"", "\"nan kg/m3\""),
                    {"nanstr.toml:8:", "'true_density'", "not a finite number"});
     check_bad_card(scratch, "provenance.toml", edited("wall_friction = \"assumed", "wall_fricton = \"assumed"),
-                   {"provenance.toml:", "'provenance.wall_friction'", "missing"});
+                   {"provenance.toml:28:", "'provenance.wall_fricton'", "did you mean 'wall_friction'"});
+    check_bad_card(scratch, "noprovenance.toml", edited("wall_friction = \"assumed", "# wall_friction = \"assumed"),
+                   {"noprovenance.toml:20:", "'provenance.wall_friction'", "missing", "source or \"assumed\""});
     check_bad_card(scratch, "size.toml", edited("\"710 um\"", "\"100 um\""),
                    {"size.toml:18:", "'size.max_diameter'", "must exceed min_diameter"});
     check_bad_card(scratch, "shape.toml", edited("\"uniform-by-volume\"", "\"uniform\""),

@@ -59,6 +59,8 @@ TEST_CASE("prefixed units convert to the double nearest the decimal SI value", "
         {"4 g", 4e-3, dim::mass},          {"1.2 kg", 1.2, dim::mass},       {"2 N", 2.0, dim::force},
         {"3 mN", 3e-3, dim::force},        {"1.5 kN", 1.5e3, dim::force},    {"7 uN", 7e-6, dim::force},
         {"1.5e3 MPa", 1.5e9, dim::pressure}, {"2e-1 mm", 2e-4, dim::length}, {"-3 GPa", -3e9, dim::pressure},
+        {"1e+2 MPa", 1e8, dim::pressure},  {"1E3 um", 1e-3, dim::length},    {".5 GPa", 0.5e9, dim::pressure},
+        {"5. MPa", 5e6, dim::pressure},    {"+7.5 GPa", 7.5e9, dim::pressure}, {"0.0035e-1 m", 3.5e-4, dim::length},
     };
     for (const Case& c : cases) {
         INFO(c.text);

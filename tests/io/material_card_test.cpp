@@ -400,6 +400,10 @@ TEST_CASE("provenance is required for every value", "[material_card]") {
           "t.toml:16: key 'provenance.young_modulus': expected a string");
     CHECK(error_of(edited("size = \"assumed\"\n", "size = \"assumed\"\nshear_modulus = \"assumed\"\n")) ==
           "t.toml:25: key 'provenance.shear_modulus': provenance for a key the card does not set");
+    // A misspelt provenance entry is reported at its own line, with the key it was meant for.
+    CHECK(error_of(edited("wall_friction = \"assumed\"", "wall_fricton = \"assumed\"")) ==
+          "t.toml:23: key 'provenance.wall_fricton': provenance for a key the card does not set "
+          "(did you mean 'wall_friction'?)");
     // An optional value, once set, needs provenance too.
     CHECK(error_of(edited("wall_friction = 0.2\n", "wall_friction = 0.2\nhistory_gap_ratio = 0.1\n")) ==
           "t.toml:16: key 'provenance.history_gap_ratio': missing: every value needs its source or \"assumed\"");

@@ -1,6 +1,8 @@
 #include "granpress/io/material_card.hpp"
 
 #include <cmath>
+#include <string>
+#include <vector>
 #include <fmt/format.h>
 
 #include "granpress/contact/normal.hpp"
@@ -128,6 +130,15 @@ MaterialCard read_material_card(const CardTable& card) {
             provenance->fail(key, "empty provenance: give a source or \"assumed\"");
         out.provenance[key] = note;
     }
+    // A provenance entry for a key the card does not set is usually a typo: report it first, at
+    // its own line, rather than the entry it was meant to be.
+    std::vector<std::string> card_keys = card.keys();
+    for (const auto& [key, note] : out.provenance) {
+        if (card.has(key)) continue;
+        const std::string near = closest_match(key, card_keys);
+        provenance->fail(key, "provenance for a key the card does not set" +
+                                  (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+    }
     auto require = [&](const char* key) {
         if (!out.provenance.count(key)) provenance->fail(key, "missing: every value needs its source or \"assumed\"");
     };
@@ -139,8 +150,6 @@ MaterialCard read_material_card(const CardTable& card) {
     // Optional values, once set, need their provenance like the required ones.
     if (card.has("history_gap_ratio")) require("history_gap_ratio");
     if (!direct && card.has("pore_exhaustion_coordination")) require("pore_exhaustion_coordination");
-    for (const auto& [key, note] : out.provenance)
-        if (key != "size" && !card.has(key)) provenance->fail(key, "provenance for a key the card does not set");
 
     card.finish();
     check_cap_against_yield(m, card.where(cap_key), 0.0, cap_key);
