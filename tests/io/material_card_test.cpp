@@ -380,6 +380,9 @@ TEST_CASE("κe check against the die wall (check_cap_against_yield with a die di
     m.max_plastic_indentation_ratio = 1.2 * threshold;
     CHECK_THAT(error_of_call([&] { check_cap_against_yield(m, "p.toml:6", die, "intragranular_porosity"); }),
                Catch::StartsWith("p.toml:6: key 'intragranular_porosity'"));
+    // A die no wider than the granules is refused rather than silently skipped.
+    CHECK_THAT(error_of_call([&] { check_cap_against_yield(m, "die.toml:6", 0.4e-3); }),
+               Catch::StartsWith("die.toml:6: the die diameter 0.0004 m is not larger than the largest granule (0.0004 m)"));
     // Shipped cards in a narrow die still hold (their κe is far above δy).
     const Material mcc = load_material_card(shipped("mcc-granules.toml")).material;
     CHECK_NOTHROW(check_cap_against_yield(mcc, "mcc", 1.5e-3));

@@ -70,7 +70,11 @@ void check_cap_against_yield(const Material& m, const std::string& where, double
     check(contact::particle_pair(m, large, m, large), fmt::format("particle–particle contacts (R = {:g} m)", large));
     check(contact::particle_flat_wall(m, small), "particle–punch contacts");
     check(contact::particle_flat_wall(m, large), "particle–punch contacts");
-    if (die_diameter > 2.0 * large) {
+    if (die_diameter > 0.0 && die_diameter <= 2.0 * large)
+        throw InputError(fmt::format("{}: the die diameter {:g} m is not larger than the largest granule ({:g} m): "
+                                     "the granules do not fit in the die",
+                                     where, die_diameter, 2.0 * large));
+    if (die_diameter > 0.0) {
         check(contact::particle_die_wall(m, small, 0.5 * die_diameter), "particle–die-wall contacts");
         check(contact::particle_die_wall(m, large, 0.5 * die_diameter), "particle–die-wall contacts");
     }
