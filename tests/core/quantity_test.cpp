@@ -140,6 +140,9 @@ TEST_CASE("a unit of the wrong dimension is refused with the expected dimension"
     CHECK_THAT(error_of("1560 kg/m2", &dim::density), Catch::Contains("L^-2 M^1 T^0"));
     CHECK_THAT(error_of("10 mm/s", &dim::length), Catch::Contains("this is a speed"));
     CHECK_THAT(error_of("0.3 MPa", &dim::none), Catch::Contains("expected a dimensionless number"));
+    // Units that cancel are still units: not a bare SI number in the expected dimension.
+    CHECK_THAT(error_of("5 mm/m", &dim::pressure), Catch::Contains("this is a dimensionless number, expected a pressure"));
+    CHECK(parse_quantity_as("5 mm/m", dim::none) == Approx(5e-3).epsilon(1e-15));
     CHECK(parse_quantity_as("350 um", dim::length) == 350e-6);
     CHECK(parse_quantity_as("1560 kg/m3", dim::density) == 1560.0);
 }
@@ -150,7 +153,7 @@ TEST_CASE("malformed quantities are refused with a reason", "[quantity]") {
     CHECK_THAT(error_of("MPa"), Catch::Contains("expected a number first"));
     CHECK_THAT(error_of("abc"), Catch::Contains("expected a number first"));
     CHECK_THAT(error_of(". MPa"), Catch::Contains("expected a number first"));
-    CHECK_THAT(error_of("0x10 Pa"), Catch::Contains("unknown unit \"x\""));  // no hexadecimal
+    CHECK_THAT(error_of("0x10 Pa"), Catch::StartsWith("cannot read quantity \"0x10 Pa\""));  // no hexadecimal
     CHECK_THAT(error_of("1.5.3 MPa"), Catch::Contains("malformed unit"));
     CHECK_THAT(error_of("1,5 MPa"), Catch::Contains("malformed unit"));
     CHECK_THAT(error_of("5 3"), Catch::Contains("malformed unit"));
@@ -163,6 +166,9 @@ TEST_CASE("malformed quantities are refused with a reason", "[quantity]") {
     CHECK_THAT(error_of("1560 kg/m^x"), Catch::Contains("bad power"));
     CHECK_THAT(error_of("1560 kg/m0"), Catch::Contains("bad power"));
     CHECK_THAT(error_of("1560 kg/m3.5"), Catch::Contains("bad power"));
+    CHECK_THAT(error_of("1 mm^999999999"), Catch::Contains("bad power"));  // no integer overflow
+    CHECK_THAT(error_of("1 m^10"), Catch::Contains("from -9 to 9"));
+    CHECK(parse_quantity("1 m^-9").dimension == Dimension{-9, 0, 0});
     // Every message quotes the text it could not read.
     CHECK_THAT(error_of("1560 kg/m3/s"), Catch::StartsWith("cannot read quantity \"1560 kg/m3/s\""));
 }

@@ -82,8 +82,8 @@ void apply_factor(std::string_view whole, std::string_view factor, int sign, Sca
     int power = 1;
     if (!power_text.empty()) {
         auto [ptr, ec] = std::from_chars(power_text.data(), power_text.data() + power_text.size(), power);
-        if (ec != std::errc() || ptr != power_text.data() + power_text.size() || power == 0)
-            fail(whole, "bad power in unit \"" + std::string(factor) + "\"");
+        if (ec != std::errc() || ptr != power_text.data() + power_text.size() || power == 0 || power < -9 || power > 9)
+            fail(whole, "bad power in unit \"" + std::string(factor) + "\" (an integer from -9 to 9, not 0)");
     }
     for (const Unit& u : units) {
         if (u.symbol == symbol) {
@@ -146,7 +146,9 @@ std::string example_units(const Dimension& d) {
     return "a plain number";
 }
 
-Quantity parse_quantity(std::string_view text) {
+namespace {
+// parse_quantity, also saying whether the text had a unit at all ("5 mm/m" has one that cancels).
+Quantity parse(std::string_view text, bool& has_unit) {
     std::size_t begin = 0;
     while (begin < text.size() && std::isspace(static_cast<unsigned char>(text[begin]))) ++begin;
     std::string_view rest = text.substr(begin);
@@ -169,6 +171,7 @@ Quantity parse_quantity(std::string_view text) {
     auto skip_spaces = [](std::string_view& v) {
         while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.remove_prefix(1);
     };
+    has_unit = !unit.empty();
     Scale scale;
     int sign = 1;
     while (!unit.empty()) {
@@ -197,10 +200,17 @@ Quantity parse_quantity(std::string_view text) {
     if (!std::isfinite(q.value)) fail(text, "number out of range after unit conversion");
     return q;
 }
+}  // namespace
+
+Quantity parse_quantity(std::string_view text) {
+    bool has_unit = false;
+    return parse(text, has_unit);
+}
 
 double parse_quantity_as(std::string_view text, const Dimension& expected) {
-    Quantity q = parse_quantity(text);
-    const bool bare_number = q.dimension == dim::none;
+    bool has_unit = false;
+    Quantity q = parse(text, has_unit);
+    const bool bare_number = !has_unit;  // taken as SI in the expected dimension
     if (!bare_number && !(q.dimension == expected))
         fail(text, "this is a " + dimension_name(q.dimension) + ", expected a " +
                        dimension_name(expected) + " such as " + example_units(expected));
