@@ -2,6 +2,8 @@
 // dimension checks, and every malformed input a card or flag can hold.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <random>
 #include <string>
 
 #include "granpress/core/error.hpp"
@@ -169,6 +171,8 @@ TEST_CASE("malformed quantities are refused with a reason", "[quantity]") {
     CHECK_THAT(error_of("1 mm^999999999"), Catch::Contains("bad power"));  // no integer overflow
     CHECK_THAT(error_of("1 m^10"), Catch::Contains("from -9 to 9"));
     CHECK(parse_quantity("1 m^-9").dimension == Dimension{-9, 0, 0});
+    CHECK(error_of("5\nGpa") == "cannot read quantity \"5\\nGpa\": unknown unit \"Gpa\" (did you mean \"GPa\"?); known: "
+                                 "m cm mm um nm kg g mg s ms us min Pa kPa MPa GPa bar N mN kN uN (micro also as \xC2\xB5)");
     // Every message quotes the text it could not read.
     CHECK_THAT(error_of("1560 kg/m3/s"), Catch::StartsWith("cannot read quantity \"1560 kg/m3/s\""));
 }
@@ -195,4 +199,27 @@ TEST_CASE("dimension names and examples used in messages", "[quantity]") {
     CHECK(granpress::dimension_name(Dimension{2, 0, 0}) == "quantity of dimension L^2 M^0 T^0");
     CHECK_THAT(granpress::example_units(dim::density), Catch::Contains("kg/m3"));
     CHECK(granpress::example_units(dim::none) == "a plain number");
+}
+
+TEST_CASE("random text never escapes as anything but InputError", "[quantity]") {
+    // Seeded: the same strings every run. Mixes the characters the grammar cares about.
+    std::mt19937 rng(20261212);
+    const std::string alphabet = "0123456789.eE+-/*^ \tmkgsuNPaMGbrin\xC2\xB5\xCE\xBC,x";
+    std::uniform_int_distribution<std::size_t> pick(0, alphabet.size() - 1), length(0, 14);
+    int parsed = 0, refused = 0;
+    for (int i = 0; i < 20000; ++i) {
+        std::string text;
+        for (std::size_t n = length(rng); n > 0; --n) text += alphabet[pick(rng)];
+        try {
+            const auto q = parse_quantity(text);
+            INFO(text);
+            CHECK(std::isfinite(q.value));
+            ++parsed;
+        } catch (const InputError& e) {
+            CHECK_THAT(e.what(), Catch::StartsWith("cannot read quantity \"" + text + "\": "));
+            ++refused;
+        }
+    }
+    CHECK(parsed > 100);  // the generator does produce valid quantities, so both paths ran
+    CHECK(refused > 100);
 }

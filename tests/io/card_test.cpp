@@ -234,3 +234,13 @@ TEST_CASE("closest_match finds near misses only", "[card]") {
     CHECK(closest_match("density", keys).empty());
     CHECK(closest_match("x", {}).empty());
 }
+
+TEST_CASE("messages stay on one line whatever the card holds", "[card]") {
+    const CardTable card = parse_card("e = \"\"\"7.5\nGpa\"\"\"\n\"odd\\nkey\" = 1\n", "ml.toml");
+    const std::string msg = error_of([&] { card.quantity("e", dim::pressure, Range::positive()); });
+    CHECK(msg.find('\n') == std::string::npos);
+    CHECK_THAT(msg, Catch::Contains("\"7.5\\nGpa\""));
+    const std::string unknown = error_of([&] { card.finish(); });
+    CHECK(unknown.find('\n') == std::string::npos);
+    CHECK_THAT(unknown, Catch::Contains("odd\\nkey"));
+}

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <random>
 #include <set>
 #include <string>
 
@@ -470,4 +471,34 @@ TEST_CASE("a missing card file is an input error naming the file", "[material_ca
           "models/materials/no-such-card.toml: cannot open card (no such file or not readable)");
     CHECK_THAT(error_of_call([] { read_material_card(parse_card("name = \"x\"\nyoung_modulus = \n", "m.toml")); }),
                Catch::StartsWith("m.toml:2:") && Catch::Contains("malformed TOML"));
+}
+
+TEST_CASE("mutated cards are read or refused with an InputError, never anything else", "[material_card]") {
+    // Seeded random edits of a valid card: delete, duplicate or replace one to three characters.
+    std::mt19937 rng(7);
+    const std::string junk = "=\"[]0.5e-#\n ,x";
+    int accepted = 0, refused = 0;
+    for (int i = 0; i < 3000; ++i) {
+        std::string text = good_card;
+        std::uniform_int_distribution<int> edits(1, 3);
+        for (int e = edits(rng); e > 0; --e) {
+            std::uniform_int_distribution<std::size_t> at(0, text.size() - 1), kind(0, 2), with(0, junk.size() - 1);
+            const std::size_t p = at(rng);
+            switch (kind(rng)) {
+            case 0: text.erase(p, 1); break;
+            case 1: text.insert(p, 1, text[p]); break;
+            default: text[p] = junk[with(rng)]; break;
+            }
+        }
+        try {
+            read(text);
+            ++accepted;
+        } catch (const InputError& e) {
+            CHECK_THAT(e.what(), Catch::StartsWith("t.toml"));  // every message names the file
+            CHECK(std::string(e.what()).find('\n') == std::string::npos);  // one line
+            ++refused;
+        }
+    }
+    CHECK(accepted > 0);
+    CHECK(refused > 0);
 }

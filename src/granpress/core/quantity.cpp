@@ -56,8 +56,11 @@ bool same_ignoring_case(std::string_view a, std::string_view b) {
     return true;
 }
 
+// The text is echoed with line breaks escaped, so that the message stays one line.
 [[noreturn]] void fail(std::string_view text, const std::string& why) {
-    throw InputError("cannot read quantity \"" + std::string(text) + "\": " + why);
+    std::string shown;
+    for (char c : text) shown += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : std::string(1, c);
+    throw InputError("cannot read quantity \"" + shown + "\": " + why);
 }
 
 Dimension scaled(const Dimension& d, int power) {

@@ -54,9 +54,25 @@ std::string CardTable::where(std::string_view key) const {
     return fmt::format("{}:{}", file_, source.begin.line);
 }
 
+namespace {
+// Messages are one line: control characters from the card (a multi-line string value, a quoted
+// key with "\n") are shown escaped.
+std::string one_line(std::string_view text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '\n') out += "\\n";
+        else if (c == '\r') out += "\\r";
+        else if (c == '\t') out += ' ';
+        else if (static_cast<unsigned char>(c) < 0x20) out += '?';
+        else out += c;
+    }
+    return out;
+}
+}  // namespace
+
 void CardTable::fail(std::string_view key, const std::string& message) const {
     const std::string qualified = section_.empty() ? std::string(key) : section_ + "." + std::string(key);
-    throw InputError(fmt::format("{}: key '{}': {}", where(key), qualified, message));
+    throw InputError(one_line(fmt::format("{}: key '{}': {}", where(key), qualified, message)));
 }
 
 double CardTable::to_quantity(std::string_view key, const toml::node& n, const Dimension& dimension,
@@ -261,7 +277,8 @@ CardTable parse(std::string_view text, const std::string& name) {
         return CardTable(std::move(document), root, name, "");
     } catch (const toml::parse_error& e) {
         const auto& where = e.source().begin;
-        throw InputError(fmt::format("{}:{}:{}: malformed TOML: {}", name, where.line, where.column, e.description()));
+        throw InputError(
+            one_line(fmt::format("{}:{}:{}: malformed TOML: {}", name, where.line, where.column, e.description())));
     }
 }
 }  // namespace
