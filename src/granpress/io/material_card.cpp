@@ -136,7 +136,7 @@ MaterialCard read_material_card(const CardTable& card) {
     }
     // A provenance entry for a key the card does not set is usually a typo: report it first, at
     // its own line, rather than the entry it was meant to be.
-    std::vector<std::string> card_keys = card.keys();
+    const std::vector<std::string> card_keys = card.keys();
     for (const auto& [key, note] : out.provenance) {
         if (card.has(key)) continue;
         const std::string near = closest_match(key, card_keys);
