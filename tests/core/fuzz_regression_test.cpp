@@ -13,7 +13,7 @@ using namespace granpress;
 
 TEST_CASE("Unit powers that overflow an int are rejected, not undefined behaviour", "[core][fuzz]") {
     REQUIRE_THROWS_AS(parse_quantity("0bar2000000100"), InputError);
-    REQUIRE_THROWS_AS(parse_quantity("1 m5"), InputError);
+    REQUIRE_THROWS_AS(parse_quantity("1 m^10"), InputError);
     REQUIRE(parse_quantity("1 m^-3").dimension == Dimension{-3, 0, 0});
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -53,19 +54,36 @@ std::string CardTable::where(std::string_view key) const {
     return fmt::format("{}:{}", file_, source.begin.line);
 }
 
+namespace {
+// Messages are one line: control characters from the card (a multi-line string value, a quoted
+// key with "\n") are shown escaped.
+std::string one_line(std::string_view text) {
+    std::string out;
+    for (char c : text) {
+        if (c == '\n') out += "\\n";
+        else if (c == '\r') out += "\\r";
+        else if (c == '\t') out += ' ';
+        else if (static_cast<unsigned char>(c) < 0x20) out += '?';
+        else out += c;
+    }
+    return out;
+}
+}  // namespace
+
 void CardTable::fail(std::string_view key, const std::string& message) const {
     const std::string qualified = section_.empty() ? std::string(key) : section_ + "." + std::string(key);
-    throw InputError(fmt::format("{}: key '{}': {}", where(key), qualified, message));
+    throw InputError(one_line(fmt::format("{}: key '{}': {}", where(key), qualified, message)));
 }
 
 double CardTable::to_quantity(std::string_view key, const toml::node& n, const Dimension& dimension,
                               const Range& range) const {
     double value = 0.0;
+    const std::string allowed = fmt::format("allowed: a {} in {}", dimension_name(dimension), range.describe(dimension));
     if (auto s = n.as_string()) {
         try {
             value = parse_quantity_as(s->get(), dimension);
         } catch (const InputError& e) {
-            fail(key, e.what());
+            fail(key, fmt::format("{} ({})", e.what(), allowed));
         }
     } else if (auto i = n.as_integer()) {
         value = static_cast<double>(i->get());
@@ -75,7 +93,7 @@ double CardTable::to_quantity(std::string_view key, const toml::node& n, const D
         fail(key, fmt::format("expected a {} (a number in SI or a string such as {})", dimension_name(dimension),
                               example_units(dimension)));
     }
-    if (!std::isfinite(value)) fail(key, "must be finite (NaN and inf are not allowed)");
+    if (!std::isfinite(value)) fail(key, fmt::format("must be finite, NaN and inf are not allowed ({})", allowed));
     if (!range.contains(value))
         fail(key, fmt::format("value {:g} is outside the allowed range {}", value, range.describe(dimension)));
     return value;
@@ -84,7 +102,7 @@ double CardTable::to_quantity(std::string_view key, const toml::node& n, const D
 double CardTable::quantity(std::string_view key, const Dimension& dimension, const Range& range) const {
     const toml::node* n = node(key);
     if (!n)
-        fail(key, fmt::format("missing (a {} in {})", dimension_name(dimension), range.describe(dimension)));
+        fail_missing(key, fmt::format("a {} in {}", dimension_name(dimension), range.describe(dimension)));
     return to_quantity(key, *n, dimension, range);
 }
 
@@ -98,7 +116,7 @@ std::optional<double> CardTable::optional_quantity(std::string_view key, const D
 std::vector<double> CardTable::quantity_list(std::string_view key, const Dimension& dimension,
                                              const Range& range) const {
     const toml::node* n = node(key);
-    if (!n) fail(key, "missing (a list)");
+    if (!n) fail_missing(key, fmt::format("a list of {} in {}", dimension_name(dimension), range.describe(dimension)));
     const toml::array* a = n->as_array();
     if (!a) return {to_quantity(key, *n, dimension, range)};
     std::vector<double> out;
@@ -117,7 +135,10 @@ std::optional<long> CardTable::optional_integer(std::string_view key, long min, 
 }
 
 long CardTable::integer(std::string_view key, long min, long max) const {
-    if (!has(key)) fail(key, fmt::format("missing (an integer in [{}, {}])", min, max));
+    if (!has(key)) {
+        node(key);
+        fail_missing(key, fmt::format("an integer in [{}, {}]", min, max));
+    }
     return *optional_integer(key, min, max);
 }
 
@@ -141,7 +162,9 @@ std::optional<std::string> CardTable::optional_string(std::string_view key,
 std::string CardTable::string(std::string_view key, const std::vector<std::string>& allowed) const {
     if (!has(key)) {
         node(key);
-        fail(key, "missing (a string)");
+        std::string what = "a string";
+        for (auto& a : allowed) what += (what == "a string" ? ": one of " : ", ") + ('"' + a + '"');
+        fail_missing(key, what);
     }
     return *optional_string(key, allowed);
 }
@@ -179,6 +202,38 @@ std::vector<std::string> CardTable::keys() const {
     std::vector<std::string> out;
     for (auto&& [k, v] : *table_) out.emplace_back(k.str());
     return out;
+}
+
+namespace {
+// Optimal-string-alignment distance: Levenshtein with transposition of neighbours as one edit.
+std::size_t typo_distance(std::string_view a, std::string_view b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[a.size()][b.size()];
+}
+}  // namespace
+
+void CardTable::fail_missing(std::string_view key, const std::string& expected) const {
+    // A misspelt required key shows up here first, before finish() could call it unknown.
+    std::vector<std::string> unread;
+    for (auto&& [k, v] : *table_)
+        if (!consumed_->count(std::string(k.str()))) unread.emplace_back(k.str());
+    // Only a one-edit typo counts (a swap of neighbours included): "min_diameter" and
+    // "max_diameter" are both real keys, not misspellings of each other.
+    std::string hint;
+    for (const std::string& u : unread) {
+        if (typo_distance(u, key) > 1) continue;
+        hint = fmt::format("; is '{}' on line {} a misspelling of it?", u, table_->get(u)->source().begin.line);
+        break;
+    }
+    fail(key, fmt::format("missing ({}){}", expected, hint));
 }
 
 void CardTable::finish() const {
@@ -222,16 +277,21 @@ CardTable parse(std::string_view text, const std::string& name) {
         return CardTable(std::move(document), root, name, "");
     } catch (const toml::parse_error& e) {
         const auto& where = e.source().begin;
-        throw InputError(fmt::format("{}:{}:{}: malformed TOML: {}", name, where.line, where.column, e.description()));
+        throw InputError(
+            one_line(fmt::format("{}:{}:{}: malformed TOML: {}", name, where.line, where.column, e.description())));
     }
 }
 }  // namespace
 
 CardTable load_card(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw InputError(fmt::format("{}: cannot open card (this is a directory, not a TOML file)", path));
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open card (no such file or not readable)", path));
     std::ostringstream text;
     text << in.rdbuf();
+    if (in.bad()) throw InputError(fmt::format("{}: cannot read card (read error)", path));
     return parse(text.str(), path);
 }
 

@@ -1,6 +1,8 @@
 #include "granpress/io/material_card.hpp"
 
 #include <cmath>
+#include <string>
+#include <vector>
 #include <fmt/format.h>
 
 #include "granpress/contact/normal.hpp"
@@ -50,15 +52,16 @@ SizeDistribution read_size(const CardTable& size) {
 
 }  // namespace
 
-void check_cap_against_yield(const Material& m, const std::string& where, double die_diameter) {
+void check_cap_against_yield(const Material& m, const std::string& where, double die_diameter,
+                             const std::string& key) {
     if (m.yield_pressure <= 0.0) return;
     auto check = [&](const contact::PairProperties& pair, const std::string& what) {
         const auto law = contact::make_normal_law(pair, NormalModel::thornton_ning);
         if (pair.max_plastic_overlap < law.yield_overlap * (1.0 - 1e-12))
             throw InputError(fmt::format(
-                "{}: key 'max_plastic_indentation_ratio': κe = {:g} gives δe = {:.4g} m below the yield overlap "
+                "{}: key '{}': κe = {:g} gives δe = {:.4g} m below the yield overlap "
                 "δy = {:.4g} m for {}; κe must be at least {:.4g} (δe = δy is plain Hertz)",
-                where, m.max_plastic_indentation_ratio, pair.max_plastic_overlap, law.yield_overlap, what,
+                where, key, m.max_plastic_indentation_ratio, pair.max_plastic_overlap, law.yield_overlap, what,
                 m.max_plastic_indentation_ratio * law.yield_overlap / pair.max_plastic_overlap));
     };
     const double small = 0.5 * m.size.smallest(), large = 0.5 * m.size.largest();
@@ -67,7 +70,11 @@ void check_cap_against_yield(const Material& m, const std::string& where, double
     check(contact::particle_pair(m, large, m, large), fmt::format("particle–particle contacts (R = {:g} m)", large));
     check(contact::particle_flat_wall(m, small), "particle–punch contacts");
     check(contact::particle_flat_wall(m, large), "particle–punch contacts");
-    if (die_diameter > 2.0 * large) {
+    if (die_diameter > 0.0 && die_diameter <= 2.0 * large)
+        throw InputError(fmt::format("{}: the die diameter {:g} m is not larger than the largest granule ({:g} m): "
+                                     "the granules do not fit in the die",
+                                     where, die_diameter, 2.0 * large));
+    if (die_diameter > 0.0) {
         check(contact::particle_die_wall(m, small, 0.5 * die_diameter), "particle–die-wall contacts");
         check(contact::particle_die_wall(m, large, 0.5 * die_diameter), "particle–die-wall contacts");
     }
@@ -123,20 +130,33 @@ MaterialCard read_material_card(const CardTable& card) {
     if (!provenance) card.fail("provenance", "missing table [provenance]: say where each value comes from, or \"assumed\"");
     for (const std::string& key : provenance->keys()) {
         const std::string note = provenance->string(key);
-        if (note.empty()) provenance->fail(key, "empty provenance: give a source or \"assumed\"");
+        if (note.find_first_not_of(" \t") == std::string::npos)
+            provenance->fail(key, "empty provenance: give a source or \"assumed\"");
         out.provenance[key] = note;
     }
-    for (const char* key : {"young_modulus", "poisson_ratio", "yield_pressure", "true_density", "sliding_friction",
-                            "rolling_friction", "wall_friction", "size"}) {
-        if (!out.provenance.count(key)) provenance->fail(key, "missing: every value needs its source or \"assumed\"");
+    // A provenance entry for a key the card does not set is usually a typo: report it first, at
+    // its own line, rather than the entry it was meant to be.
+    const std::vector<std::string> card_keys = card.keys();
+    for (const auto& [key, note] : out.provenance) {
+        if (card.has(key)) continue;
+        const std::string near = closest_match(key, card_keys);
+        provenance->fail(key, "provenance for a key the card does not set" +
+                                  (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
     }
+    auto require = [&](const char* key) {
+        if (!out.provenance.count(key)) provenance->fail(key, "missing: every value needs its source or \"assumed\"");
+    };
+    for (const char* key : {"young_modulus", "poisson_ratio", "yield_pressure", "true_density", "sliding_friction",
+                            "rolling_friction", "wall_friction", "size"})
+        require(key);
     const char* cap_key = direct ? "max_plastic_indentation_ratio" : "intragranular_porosity";
-    if (!out.provenance.count(cap_key)) provenance->fail(cap_key, "missing: every value needs its source or \"assumed\"");
-    for (const auto& [key, note] : out.provenance)
-        if (key != "size" && !card.has(key)) provenance->fail(key, "provenance for a key the card does not set");
+    require(cap_key);
+    // Optional values, once set, need their provenance like the required ones.
+    if (card.has("history_gap_ratio")) require("history_gap_ratio");
+    if (!direct && card.has("pore_exhaustion_coordination")) require("pore_exhaustion_coordination");
 
     card.finish();
-    check_cap_against_yield(m, card.where("max_plastic_indentation_ratio"));
+    check_cap_against_yield(m, card.where(cap_key), 0.0, cap_key);
     return out;
 }
 
