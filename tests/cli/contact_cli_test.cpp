@@ -3,6 +3,8 @@
 // the working directory is the repository root.
 #include <catch2/catch.hpp>
 
+#include "run_granpress.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,58 +16,9 @@
 #include <string>
 
 namespace fs = std::filesystem;
+using namespace granpress::test;
 
 namespace {
-
-struct Run {
-    int exit_code = -1;
-    bool exited = false;  // false: killed by a signal (a crash)
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string quoted(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-// A scratch directory of its own per test case, removed at the end.
-struct Scratch {
-    fs::path dir;
-    explicit Scratch(const std::string& name)
-        : dir(fs::temp_directory_path() / ("granpress_cli_" + std::to_string(::getpid()) + "_" + name)) {
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(dir, ec);
-    }
-    fs::path write(const std::string& file, const std::string& text) const {
-        std::ofstream(dir / file, std::ios::binary) << text;
-        return dir / file;
-    }
-};
-
-Run granpress(const std::string& args, const Scratch& scratch) {
-    const fs::path out = scratch.dir / "stdout.txt", err = scratch.dir / "stderr.txt";
-    const std::string command =
-        quoted(GRANPRESS_BINARY) + " " + args + " >" + quoted(out.string()) + " 2>" + quoted(err.string());
-    const int status = std::system(command.c_str());
-    Run r;
-    r.exited = WIFEXITED(status);
-    r.exit_code = r.exited ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-}
 
 std::string shipped_card() { return slurp("models/materials/mcc-granules.toml"); }
 
@@ -80,7 +33,7 @@ void check_bad_card(const Scratch& scratch, const std::string& file, const std::
                     std::initializer_list<std::string> parts) {
     const fs::path card = scratch.write(file, text);
     const fs::path csv = scratch.dir / (file + ".csv");
-    const Run r = granpress("contact --material " + quoted(card.string()) + " --out " + quoted(csv.string()), scratch);
+    const Run r = run_granpress("contact --material " + quoted(card.string()) + " --out " + quoted(csv.string()), scratch);
     INFO(file << ": " << r.err);
     REQUIRE(r.exited);
     CHECK(r.exit_code == 2);
@@ -129,12 +82,12 @@ TEST_CASE("granpress contact: bad cards exit 2 with one line naming file, line, 
 TEST_CASE("granpress contact: missing card, directory and bad flags exit 2 without a crash", "[cli]") {
     const Scratch scratch("bad_flags");
     const std::string missing = (scratch.dir / "no-such-card.toml").string();
-    Run r = granpress("contact --material " + quoted(missing), scratch);
+    Run r = run_granpress("contact --material " + quoted(missing), scratch);
     REQUIRE(r.exited);
     CHECK(r.exit_code == 2);
     CHECK(r.err == "granpress: error: " + missing + ": cannot open card (no such file or not readable)\n");
 
-    r = granpress("contact --material " + quoted(scratch.dir.string()), scratch);
+    r = run_granpress("contact --material " + quoted(scratch.dir.string()), scratch);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("directory"));
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
@@ -145,13 +98,13 @@ TEST_CASE("granpress contact: missing card, directory and bad flags exit 2 witho
                                      "--against moon", "--radius '100 um' --path '0, 150 um'",
                               "--plot never.png"}) {
         INFO(flags);
-        r = granpress("contact " + card + flags, scratch);  // stdout: no half-done CSV either
+        r = run_granpress("contact " + card + flags, scratch);  // stdout: no half-done CSV either
         REQUIRE(r.exited);
         CHECK(r.exit_code == 2);
         CHECK_FALSE(r.err.empty());
         CHECK(r.out.empty());
     }
-    r = granpress("contact", scratch);  // --material is required
+    r = run_granpress("contact", scratch);  // --material is required
     CHECK(r.exit_code == 2);
 }
 
@@ -162,7 +115,7 @@ TEST_CASE("granpress contact: a good run writes the CSV of DESIGN 3 for every sh
         for (const char* against : {"particle", "wall"}) {
             INFO(name << " against " << against);
             const fs::path csv = scratch.dir / (std::string(name) + "-" + against + ".csv");
-            const Run r = granpress(std::string("contact --material models/materials/") + name + ".toml --against " +
+            const Run r = run_granpress(std::string("contact --material models/materials/") + name + ".toml --against " +
                                         against + " --path '0, 8 um, 3 um, 12 um, 0' --steps 50 --out " +
                                         quoted(csv.string()),
                                     scratch);
