@@ -124,6 +124,35 @@ std::vector<double> CardTable::quantity_list(std::string_view key, const Dimensi
     return out;
 }
 
+std::vector<std::string> CardTable::string_list(std::string_view key) const {
+    const toml::node* n = node(key);
+    if (!n) fail(key, "missing (a list of strings)");
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected a list of strings, e.g. [\"a.toml\", \"b.toml\"]");
+    std::vector<std::string> out;
+    for (const toml::node& item : *a) {
+        const auto* s = item.as_string();
+        if (!s) fail(key, "expected a list of strings, e.g. [\"a.toml\", \"b.toml\"]");
+        out.push_back(s->get());
+    }
+    return out;
+}
+
+std::vector<std::vector<double>> CardTable::number_lists(std::string_view key, const Range& range) const {
+    const toml::node* n = node(key);
+    if (!n) fail(key, "missing (a list of lists of numbers)");
+    const toml::array* a = n->as_array();
+    if (!a) fail(key, "expected a list of lists of numbers, e.g. [[0.9, 0.1], [0.8, 0.2]]");
+    std::vector<std::vector<double>> out;
+    for (const toml::node& row : *a) {
+        const toml::array* r = row.as_array();
+        if (!r) fail(key, "expected a list of lists of numbers, e.g. [[0.9, 0.1], [0.8, 0.2]]");
+        out.emplace_back();
+        for (const toml::node& item : *r) out.back().push_back(to_quantity(key, item, dim::none, range));
+    }
+    return out;
+}
+
 std::optional<long> CardTable::optional_integer(std::string_view key, long min, long max) const {
     const toml::node* n = node(key);
     if (!n) return std::nullopt;
@@ -244,6 +273,25 @@ void CardTable::finish() const {
         const std::string near = closest_match(key, known);
         fail(key, "unknown key" + (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
     }
+}
+
+CardTable CardTable::with_values(const std::vector<Assignment>& assignments, const std::string& name) const {
+    auto copy = std::make_shared<toml::table>(*table_);
+    for (const Assignment& a : assignments) {
+        toml::table* target = copy.get();
+        std::string_view path = a.path;
+        for (std::size_t dot; (dot = path.find('.')) != std::string_view::npos; path.remove_prefix(dot + 1)) {
+            const std::string_view head = path.substr(0, dot);
+            if (!target->contains(head)) target->insert(head, toml::table{});
+            target = (*target)[head].as_table();
+            if (!target) throw InputError(fmt::format("{}: '{}' is not a table, cannot set '{}'", name, head, a.path));
+        }
+        if (auto d = std::get_if<double>(&a.value)) target->insert_or_assign(path, *d);
+        else if (auto text = std::get_if<std::string>(&a.value)) target->insert_or_assign(path, *text);
+        else target->erase(path);
+    }
+    const toml::table* root = copy.get();
+    return CardTable(std::move(copy), root, name, section_);
 }
 
 std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {

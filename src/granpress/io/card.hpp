@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "granpress/core/quantity.hpp"
@@ -54,6 +55,9 @@ public:
         return optional_quantity(key, dim::none, range);
     }
     std::vector<double> quantity_list(std::string_view key, const Dimension& dimension, const Range& range) const;
+    std::vector<std::string> string_list(std::string_view key) const;
+    // A list of lists of dimensionless numbers ([[0.9, 0.1], [0.8, 0.2]]).
+    std::vector<std::vector<double>> number_lists(std::string_view key, const Range& range) const;
     long integer(std::string_view key, long min, long max) const;
     std::optional<long> optional_integer(std::string_view key, long min, long max) const;
     // A string; if `allowed` is not empty it must be one of them.
@@ -66,6 +70,15 @@ public:
     std::vector<CardTable> table_array(std::string_view key) const;
     // Keys of this table (for free-form tables such as [provenance]).
     std::vector<std::string> keys() const;
+
+    // A copy of this (root) card with values replaced or added at dotted paths ("size.diameter"):
+    // how a screening grid varies a card and still validates every row through the card reader.
+    // A value is a number (SI) or a string with units; std::monostate removes the key.
+    struct Assignment {
+        std::string path;
+        std::variant<std::monostate, double, std::string> value;
+    };
+    CardTable with_values(const std::vector<Assignment>& assignments, const std::string& name) const;
 
     // Marks a key as known without reading it (it is read elsewhere, e.g. by a subcommand).
     void accept(std::string_view key) const { consumed_->insert(std::string(key)); }
