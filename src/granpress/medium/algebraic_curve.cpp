@@ -1,0 +1,136 @@
+// The frictionless curve in closed form (DESIGN 1.6): the oracle for both integrators.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "granpress/core/error.hpp"
+#include "granpress/material/process.hpp"
+#include "granpress/medium/bed_state.hpp"
+#include "granpress/medium/bracketed_root.hpp"
+#include "granpress/medium/curve.hpp"
+
+namespace granpress::medium {
+
+BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch) {
+    BedStress b;
+    for (const Cohort& c : model.cohorts) {
+        if (!ever_touched(c, min_stretch)) continue;
+        const PairType& pair = model.pairs[static_cast<std::size_t>(c.pair)];
+        // History: the largest overlap of a strain-controlled contact is its overlap at min λ.
+        contact::NormalHistory history;
+        if (min_stretch < stretch)
+            history = evaluate_cohort(pair, c, contact::NormalHistory{}, min_stretch).normal.history;
+        add_cohort(b, c, evaluate_cohort(pair, c, history, stretch), 0.0);
+    }
+    finish_bed(b, model, model.settings.initial_density / stretch);
+    b.coordination = closure_coordination(model, b.coordination, model.settings.initial_density / min_stretch);
+    return b;
+}
+
+namespace {
+
+struct Evaluator {
+    const MediumModel& model;
+    const DieColumn& die;
+    double upper(double stretch, double min_stretch, bool loading) const {
+        const BedStress b = frictionless_bed(model, stretch, min_stretch);
+        return punch_pressures(die, stretch, b.axial, b.radial, loading).upper;
+    }
+    CurvePoint point(Phase phase, double stretch, double min_stretch) const {
+        const BedStress b = frictionless_bed(model, stretch, min_stretch);
+        const PunchPressures p = punch_pressures(die, stretch, b.axial, b.radial, phase != Phase::unload);
+        CurvePoint out;
+        out.phase = phase;
+        out.stretch = stretch;
+        out.relative_density = model.settings.initial_density / stretch;
+        out.axial_pressure = b.axial;
+        out.radial_pressure = b.radial;
+        out.upper_punch_pressure = p.upper;
+        out.lower_punch_pressure = p.lower;
+        out.coordination_number = b.coordination;
+        out.fraction_elastic = b.fraction_elastic;
+        out.fraction_plastic = b.fraction_plastic;
+        out.fraction_unloading = b.fraction_unloading;
+        out.fraction_capped = b.fraction_capped;
+        out.fraction_separated = b.fraction_separated;
+        return out;
+    }
+};
+
+// Uniform output in λ from `from` to `to`, both included; the work by the trapezoid rule on it.
+void sample(const Evaluator& e, Curve& curve, Phase phase, double from, double to, double min_stretch, int points) {
+    const int n = std::max(points, 2);
+    for (int i = 0; i < n; ++i) {
+        if (i == 0 && !curve.points.empty()) continue;  // the phase start is the last point already
+        const double stretch = i == n - 1 ? to : from + (to - from) * i / (n - 1);
+        CurvePoint p = e.point(phase, stretch, std::min(min_stretch, stretch));
+        if (!curve.points.empty()) {
+            const CurvePoint& q = curve.points.back();
+            p.punch_work = q.punch_work - 0.5 * (p.upper_punch_pressure + q.upper_punch_pressure) * (p.stretch - q.stretch);
+        }
+        curve.points.push_back(p);
+    }
+}
+
+}  // namespace
+
+double loading_end_stretch(const MediumModel& model, const CurveRequest& request, const DieColumn& die,
+                           double start_stretch, double min_stretch) {
+    const double floor = model.settings.initial_density / max_modelled_density;
+    if (request.target_density) {
+        if (*request.target_density > max_modelled_density)
+            throw InputError(fmt::format("target density {:g} is above what the affine model represents ({:g})",
+                                         *request.target_density, max_modelled_density));
+        if (*request.target_density <= model.settings.initial_density)
+            throw InputError(fmt::format("target density {:g} is not above the initial density {:g}",
+                                         *request.target_density, model.settings.initial_density));
+        return model.settings.initial_density / *request.target_density;
+    }
+    const Evaluator e{model, die};
+    const double target = *request.target_pressure;
+    auto f = [&](double l) { return e.upper(l, std::min(min_stretch, l), true) - target; };
+    const double f_floor = f(floor);
+    if (f_floor < 0.0)
+        throw InputError(fmt::format("target pressure {:.4g} MPa cannot be reached: the model gives {:.4g} MPa at "
+                                     "D = {:g}, the highest density it represents",
+                                     target * 1e-6, (f_floor + target) * 1e-6, max_modelled_density));
+    return bracketed_root(f, floor, start_stretch, f_floor, f(start_stretch));
+}
+
+double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold) {
+    const Evaluator e{model, die};
+    auto g = [&](double l) { return e.upper(l, peak_stretch, false) - threshold; };
+    const double at_peak = g(peak_stretch), at_start = g(1.0);
+    if (at_peak <= 0.0) return peak_stretch;
+    if (at_start > 0.0) return 1.0;
+    return bracketed_root(g, peak_stretch, 1.0, at_peak, at_start);
+}
+
+Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
+    for (const auto& p : model.pairs)
+        if (p.law.tangential.friction > 0.0)
+            throw InputError("the algebraic (closed-form) solver is the frictionless oracle: the material has "
+                             "sliding_friction > 0; use --integrator cvode or odeint");
+    Curve curve;
+    curve.stats.name = "algebraic";
+    const Evaluator e{model, request.die};
+    const double peak = loading_end_stretch(model, request, request.die, 1.0, 1.0);
+    sample(e, curve, Phase::load, 1.0, peak, 1.0, request.points);
+    curve.peak_stretch = peak;
+    curve.peak_pressure = curve.points.back().upper_punch_pressure;
+    curve.unload_end_stretch = peak;
+    if (!request.unload) return curve;
+    // Unloading ends at 1e-4 of the peak (DESIGN 1.6); near λ = 1 every contact has opened.
+    const double threshold = unloading_end_fraction * curve.peak_pressure;
+    const double end = unloading_end_stretch(model, request.die, peak, threshold);
+    sample(e, curve, Phase::unload, peak, end, peak, request.points);
+    curve.unload_end_stretch = end;
+    if (!request.reload) return curve;
+    CurveRequest again = request;
+    const double reload_end = loading_end_stretch(model, again, request.die, end, peak);
+    sample(e, curve, Phase::reload, end, reload_end, peak, request.points);
+    return curve;
+}
+
+}  // namespace granpress::medium

@@ -1,0 +1,102 @@
+#pragma once
+// Evaluating the cohorts at a stretch: affine overlap → the shared contact law → Love–Weber stress
+// (DESIGN 1.6). Header-only and allocation-free: this is the inner loop of every solver.
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+
+#include "granpress/contact/normal.hpp"
+#include "granpress/contact/tangential.hpp"
+#include "granpress/medium/kinematics.hpp"
+#include "granpress/medium/medium_model.hpp"
+
+namespace granpress::medium {
+
+// Geometry and normal force of one cohort at stretch λ, with the normal history it had at the
+// start of the current phase (δ is monotone in λ within a phase, so that history is exact).
+struct CohortPoint {
+    double overlap = 0.0;             // δ
+    double branch_length = 0.0;       // |l| = r·s = (Ra + Rb) − δ
+    double cos_theta = 0.0, sin_theta = 0.0;  // current orientation to the axis
+    double overlap_rate = 0.0;        // dδ/dλ = −r λ c²/s (< 0: overlap grows as λ falls)
+    double slip_rate = 0.0;           // du/dλ along t̂ = (−cos θ ρ̂ + sin θ ẑ): r c sin θ
+    contact::NormalState normal;      // force, stiffness, contact radius, regime, updated history
+    double tangential_stiffness = 0.0;  // kt = (16/3) G* a
+};
+
+inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
+                                   double stretch) {
+    CohortPoint p;
+    const double c = cohort.orientation_cosine;
+    const double s = stretch_factor(stretch, c);
+    const double r = cohort.initial_distance;
+    p.branch_length = r * s;
+    p.overlap = pair.contact_distance - p.branch_length;
+    p.cos_theta = current_cosine(stretch, c, s);
+    p.sin_theta = current_sine(c, s);
+    p.overlap_rate = -r * stretch_factor_rate(stretch, c, s);
+    p.slip_rate = r * c * p.sin_theta;
+    p.normal = contact::evaluate_normal(pair.law.normal, p.overlap, history);  // the shared law
+    p.tangential_stiffness = contact::tangential_stiffness(pair.law.tangential, p.normal.contact_radius);
+    return p;
+}
+
+// Bulk state of the bed. Stresses are compression-positive Cauchy stresses, Pa.
+struct BedStress {
+    double axial = 0.0;   // σzz
+    double radial = 0.0;  // σrr
+    double coordination = 0.0;  // contacts ever formed per particle
+    // Shares of those contacts by regime of the shared law.
+    double fraction_elastic = 0.0, fraction_plastic = 0.0, fraction_unloading = 0.0, fraction_capped = 0.0,
+           fraction_separated = 0.0;
+};
+
+// Adds one cohort with tangential force T along t̂ (force on the second particle, DESIGN 1.6):
+// σ += (N_v/2) w f ⊗ l with f = Fn n + T t̂, l = |l| n, averaged over the azimuth (σrr takes half of
+// the in-plane part). The tangential part adds +T|l| sinθ cosθ to σzz and −½ of it to each lateral
+// component, so it leaves the trace unchanged.
+inline void add_cohort(BedStress& bed, const Cohort& cohort, const CohortPoint& p, double tangential_force) {
+    const double w = cohort.weight;
+    const double fn = p.normal.force * p.branch_length;
+    const double ft = tangential_force * p.branch_length * p.sin_theta * p.cos_theta;
+    bed.axial += w * (fn * p.cos_theta * p.cos_theta + ft);
+    bed.radial += w * (0.5 * fn * p.sin_theta * p.sin_theta - 0.5 * ft);
+    bed.coordination += w;
+    switch (p.normal.regime) {
+    case contact::Regime::elastic: bed.fraction_elastic += w; break;
+    case contact::Regime::plastic: bed.fraction_plastic += w; break;
+    case contact::Regime::unloading: bed.fraction_unloading += w; break;
+    case contact::Regime::capped: bed.fraction_capped += w; break;
+    case contact::Regime::separated: bed.fraction_separated += w; break;
+    }
+}
+
+// Sums → stresses: N_v = D·particles_per_solid_volume particles per volume, and σ = (N_v/2) Σ w f l
+// (each contact shared by two particles; monodisperse this is 3DZ/(8πR³) ⟨f l⟩, DESIGN 1.6).
+inline void finish_bed(BedStress& bed, const MediumModel& model, double relative_density) {
+    const double factor = 0.5 * relative_density * model.particles_per_solid_volume;
+    bed.axial *= factor;
+    bed.radial *= factor;
+    if (bed.coordination > 0.0) {
+        const double z = bed.coordination;
+        bed.fraction_elastic /= z;
+        bed.fraction_plastic /= z;
+        bed.fraction_unloading /= z;
+        bed.fraction_capped /= z;
+        bed.fraction_separated /= z;
+    }
+}
+
+// Has the cohort ever been in contact by the time the stretch has fallen to `min_stretch`?
+inline bool ever_touched(const Cohort& cohort, double min_stretch) { return min_stretch <= cohort.touch_stretch; }
+
+// The closure's coordination number: the linear closure's own Z0 + k(Dmax − D0) (DESIGN 1.6),
+// the neighbour shell's count of pairs closed so far (an output).
+inline double closure_coordination(const MediumModel& model, double counted, double max_density) {
+    const ClosureSettings& c = model.settings.closure;
+    if (c.kind != ClosureKind::linear) return counted;
+    const double d = std::min(max_density, c.birth_density_limit);
+    return c.initial_coordination + c.coordination_slope * std::max(0.0, d - model.settings.initial_density);
+}
+
+}  // namespace granpress::medium

@@ -1,0 +1,71 @@
+#pragma once
+// Die compaction of the effective medium as an ODE in the stretch λ (DESIGN 1.6). The normal state
+// of every cohort is algebraic (closed form in λ and the history at the phase start); the state
+// vector holds the punch work and one tangential variable per cohort:
+//   loading and reloading: the tangential force T itself, stick rate dT/dλ = −kt du/dλ;
+//   unloading: ξ = T/kt (kt falls with the contact radius; the incremental law of DESIGN 1.4 scales
+//   T by kt_new/kt_old, which is exactly dξ = −du: regular as kt → 0 at contact loss).
+// Sliding cohorts hold T = ±μ Fn algebraically (their state is not integrated). Modes change only
+// at events and closed-form breakpoints (driver), never inside the right-hand side.
+#include <cstdint>
+#include <vector>
+
+#include "granpress/contact/normal.hpp"
+#include "granpress/medium/bed_state.hpp"
+#include "granpress/medium/curve.hpp"
+#include "granpress/medium/ode_system.hpp"
+
+namespace granpress::medium {
+
+enum class TangentialMode : std::uint8_t { inactive, stick, slip_forward, slip_backward };
+
+class CompactionProblem final : public OdeSystem {
+public:
+    CompactionProblem(const MediumModel& model, const DieColumn& die);
+
+    // Frictionless, the tangential variables are absent: only the punch work is integrated.
+    int size() const override { return 1 + (frictional_ ? cohort_count_ : 0); }
+    int root_count() const override { return 1 + (frictional_ ? 2 * cohort_count_ : 0); }
+    void rhs(double stretch, const double* y, double* ydot) override;
+    void roots(double stretch, const double* y, double* g) override;
+    void absolute_tolerances(double* atol) const override;
+
+    // Starts a phase at `stretch` (the state y is converted in place between the T and ξ forms,
+    // histories are advanced to the reversal point, modes re-decided for the new direction).
+    void begin_phase(Phase phase, double stretch, double* y);
+    // The stop event: upper-punch pressure reaches this value (0: none).
+    void set_stop_pressure(double pressure) { stop_pressure_ = pressure; }
+    // Closed-form stretches in the phase's direction up to `limit` where a cohort touches, loses
+    // contact, reaches the cap or rejoins its plastic line: sorted in the direction of motion.
+    std::vector<double> breakpoints(double stretch, double limit) const;
+    // Re-decides modes just past `stretch` (after a breakpoint or event); returns true if any changed.
+    bool update_modes(double stretch, double* y);
+    // Applies the events flagged by the integrator at `stretch`.
+    void apply_events(const int* flags, double stretch, double* y);
+
+    bool frictional() const { return frictional_; }
+    Phase phase() const { return phase_; }
+    double direction() const { return direction_; }
+    // Full bulk state for output (allocation-free).
+    CurvePoint point(double stretch, const double* y) const;
+    // Upper-punch pressure only (cheaper: no output fields).
+    double upper_pressure(double stretch, const double* y) const;
+
+private:
+    double tangential_force(std::size_t k, const CohortPoint& p, const double* y) const;
+    double restick_margin(std::size_t k, const CohortPoint& p, double sign) const;
+    BedStress bed(double stretch, const double* y, double& sliding) const;
+
+    const MediumModel& model_;
+    DieColumn die_;
+    int cohort_count_;
+    bool frictional_;
+    Phase phase_ = Phase::load;
+    double direction_ = -1.0;     // dλ sign of the phase
+    double min_stretch_ = 1.0;    // smallest λ reached before this phase
+    double stop_pressure_ = 0.0;
+    std::vector<contact::NormalHistory> history_;  // at the phase start
+    std::vector<TangentialMode> mode_;
+};
+
+}  // namespace granpress::medium

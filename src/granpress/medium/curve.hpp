@@ -1,0 +1,92 @@
+#pragma once
+// A compression curve of the medium and what it is asked to do: the protocol of DESIGN 1.6
+// (load to a target pressure or density, unload until the axial pressure falls below 1e-4 of its
+// peak, optional reload to the same target) and its result, solver-independent.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "granpress/medium/die_wall.hpp"
+#include "granpress/medium/medium_model.hpp"
+
+namespace granpress::medium {
+
+enum class Phase : std::uint8_t { load, unload, reload };
+inline constexpr const char* phase_name(Phase p) {
+    return p == Phase::load ? "load" : p == Phase::unload ? "unload" : "reload";
+}
+
+enum class IntegratorKind { algebraic, cvode, odeint };
+inline constexpr const char* integrator_name(IntegratorKind k) {
+    return k == IntegratorKind::algebraic ? "algebraic" : k == IntegratorKind::cvode ? "cvode" : "odeint";
+}
+
+struct CurveRequest {
+    std::optional<double> target_pressure;  // upper-punch pressure at which loading stops, Pa
+    std::optional<double> target_density;   // or the relative density
+    bool unload = true;
+    bool reload = false;
+    int points = 100;  // output points per phase (the events and phase ends are added)
+    DieColumn die;     // die-wall friction (Janssen); diameter 0 = none
+    double relative_tolerance = 1e-9;  // integrators (CVODE, Odeint)
+    double absolute_tolerance_force = 1e-12;  // N, for the tangential forces
+};
+
+struct CurvePoint {
+    Phase phase = Phase::load;
+    double stretch = 1.0;           // λ = H/H0
+    double relative_density = 0.0;  // D = D0/λ
+    double axial_pressure = 0.0;    // σzz of the medium (the column mean), Pa
+    double radial_pressure = 0.0;   // σrr: die-wall pressure, Pa
+    double upper_punch_pressure = 0.0, lower_punch_pressure = 0.0;  // Pa
+    double coordination_number = 0.0;
+    double fraction_elastic = 0.0, fraction_plastic = 0.0, fraction_unloading = 0.0, fraction_capped = 0.0,
+           fraction_separated = 0.0;
+    double fraction_sliding = 0.0;  // share of the force-carrying contacts that slip (friction only)
+    double punch_work = 0.0;        // ∫ P_upper d(H0 − H) / H0: work per initial bed volume, J/m³
+};
+
+struct SolverStats {
+    std::string name;
+    long steps = 0;
+    long rhs_evaluations = 0;
+    long events = 0;              // roots located (slip onset, re-stick, stop conditions)
+    long breakpoints = 0;         // closed-form onset / cap / contact-loss stretches visited
+    long reinitialisations = 0;   // integrator restarts at mode switches
+};
+
+struct Curve {
+    std::vector<CurvePoint> points;
+    SolverStats stats;
+    double peak_stretch = 1.0;     // λ at the end of loading
+    double peak_pressure = 0.0;    // upper-punch pressure there
+    double unload_end_stretch = 1.0;  // λ where unloading ended (1e-4 of peak)
+    std::vector<std::string> warnings;
+};
+
+// Stops when loading cannot reach the target (above the density the model allows).
+inline constexpr double max_modelled_density = 1.5;
+
+// Frictionless evaluation in closed form: with μ = 0 every cohort's state is algebraic in
+// (λ, min λ so far), so the whole curve is too. The oracle for both integrators. Throws
+// InputError if the material has friction (use an integrator) or the target is unreachable.
+Curve algebraic_curve(const MediumModel& model, const CurveRequest& request);
+
+// The frictionless bed at stretch λ after the stretch had fallen to min_stretch (≤ λ).
+struct BedStress;
+BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch);
+
+// The stretch where frictionless loading from `start_stretch` reaches the request's target (the
+// target density in closed form, or the target pressure by a bracketed root); InputError when
+// the target lies beyond D = max_modelled_density.
+double loading_end_stretch(const MediumModel& model, const CurveRequest& request, const DieColumn& die,
+                           double start_stretch, double min_stretch);
+
+// Where frictionless unloading from `peak_stretch` falls to `threshold` (upper-punch pressure).
+double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold);
+
+// Any solver: algebraic (frictionless only), CVODE or Odeint.
+Curve run_curve(const MediumModel& model, const CurveRequest& request, IntegratorKind kind);
+
+}  // namespace granpress::medium

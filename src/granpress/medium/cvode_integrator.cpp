@@ -1,0 +1,173 @@
+#include "granpress/medium/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "granpress/core/error.hpp"
+
+namespace granpress::medium {
+
+struct CvodeIntegrator::Impl {
+    double relative_tolerance;
+    long max_steps;
+    SUNContext context = nullptr;
+    void* memory = nullptr;
+    N_Vector state = nullptr, tolerances = nullptr;
+    SUNNonlinearSolver solver = nullptr;
+    OdeSystem* system = nullptr;
+    int size = 0, roots = 0;
+    double time = 0.0;
+    std::exception_ptr pending;  // an exception thrown inside a callback, rethrown after CVode returns
+    std::string last_error;      // CVODE's own message
+    long steps = 0, rhs = 0, starts = 0;
+
+    void free_solver() {
+        if (memory) CVodeFree(&memory);
+        if (solver) SUNNonlinSolFree(solver);
+        if (state) N_VDestroy(state);
+        if (tolerances) N_VDestroy(tolerances);
+        memory = nullptr;
+        solver = nullptr;
+        state = tolerances = nullptr;
+    }
+    void accumulate() {
+        if (!memory) return;
+        long n = 0;
+        if (CVodeGetNumSteps(memory, &n) == CV_SUCCESS) steps += n;
+        if (CVodeGetNumRhsEvals(memory, &n) == CV_SUCCESS) rhs += n;
+    }
+    [[noreturn]] void fail(const char* call, int flag) {
+        if (pending) {
+            auto e = pending;
+            pending = nullptr;
+            std::rethrow_exception(e);
+        }
+        throw NumericalError(fmt::format("CVODE {} failed at stretch {:.10g} ({}): {}", call, time,
+                                         CVodeGetReturnFlagName(flag),
+                                         last_error.empty() ? "no message" : last_error));
+    }
+    void check(const char* call, int flag) {
+        if (flag < 0) fail(call, flag);
+    }
+};
+
+namespace {
+
+int rhs_trampoline(realtype t, N_Vector y, N_Vector ydot, void* data) noexcept {
+    auto* impl = static_cast<CvodeIntegrator::Impl*>(data);
+    try {
+        impl->system->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+        return 0;
+    } catch (...) {
+        impl->pending = std::current_exception();  // never let C++ unwind through CVODE
+        return -1;                                  // unrecoverable
+    }
+}
+
+int root_trampoline(realtype t, N_Vector y, realtype* g, void* data) noexcept {
+    auto* impl = static_cast<CvodeIntegrator::Impl*>(data);
+    try {
+        impl->system->roots(t, N_VGetArrayPointer(y), g);
+        return 0;
+    } catch (...) {
+        impl->pending = std::current_exception();
+        return -1;
+    }
+}
+
+void error_trampoline(int code, const char* module, const char* function, char* message, void* data) noexcept {
+    auto* impl = static_cast<CvodeIntegrator::Impl*>(data);
+    try {
+        impl->last_error = fmt::format("{} in {}::{} (code {})", message ? message : "", module ? module : "",
+                                       function ? function : "", code);
+    } catch (...) {
+    }
+}
+
+}  // namespace
+
+CvodeIntegrator::CvodeIntegrator(double relative_tolerance, long max_steps) : impl_(std::make_unique<Impl>()) {
+    impl_->relative_tolerance = relative_tolerance;
+    impl_->max_steps = max_steps;
+    if (SUNContext_Create(nullptr, &impl_->context) != 0) throw NumericalError("CVODE: cannot create a SUNDIALS context");
+}
+
+CvodeIntegrator::~CvodeIntegrator() {
+    impl_->free_solver();
+    if (impl_->context) SUNContext_Free(&impl_->context);
+}
+
+void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0) {
+    Impl& m = *impl_;
+    m.system = &system;
+    m.time = stretch0;
+    ++m.starts;
+    const int n = system.size();
+    if (m.memory && n == m.size && system.root_count() == m.roots) {
+        // Same problem, new mode: CVodeReInit keeps the allocations (DESIGN 1.6: reinit at mode switches).
+        m.accumulate();
+        std::copy(y0, y0 + n, N_VGetArrayPointer(m.state));
+        m.check("CVodeReInit", CVodeReInit(m.memory, stretch0, m.state));
+        return;
+    }
+    m.accumulate();
+    m.free_solver();
+    m.size = n;
+    m.roots = system.root_count();
+    m.state = N_VNew_Serial(n, m.context);
+    m.tolerances = N_VNew_Serial(n, m.context);
+    if (!m.state || !m.tolerances) throw NumericalError("CVODE: cannot allocate vectors");
+    std::copy(y0, y0 + n, N_VGetArrayPointer(m.state));
+    system.absolute_tolerances(N_VGetArrayPointer(m.tolerances));
+    m.memory = CVodeCreate(CV_ADAMS, m.context);
+    if (!m.memory) throw NumericalError("CVODE: CVodeCreate failed");
+    m.check("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(m.memory, error_trampoline, &m));
+    m.check("CVodeInit", CVodeInit(m.memory, rhs_trampoline, stretch0, m.state));
+    m.check("CVodeSetUserData", CVodeSetUserData(m.memory, &m));
+    m.check("CVodeSVtolerances", CVodeSVtolerances(m.memory, m.relative_tolerance, m.tolerances));
+    m.solver = SUNNonlinSol_FixedPoint(m.state, 0, m.context);
+    if (!m.solver) throw NumericalError("CVODE: cannot create the fixed-point solver");
+    m.check("CVodeSetNonlinearSolver", CVodeSetNonlinearSolver(m.memory, m.solver));
+    m.check("CVodeSetMaxNumSteps", CVodeSetMaxNumSteps(m.memory, m.max_steps));
+    if (m.roots > 0) m.check("CVodeRootInit", CVodeRootInit(m.memory, m.roots, root_trampoline));
+}
+
+AdvanceResult CvodeIntegrator::advance(double target, double* y) {
+    Impl& m = *impl_;
+    // Never step past the target: targets are breakpoints where the right-hand side has kinks.
+    m.check("CVodeSetStopTime", CVodeSetStopTime(m.memory, target));
+    double reached = m.time;
+    const int flag = CVode(m.memory, target, m.state, &reached, CV_NORMAL);
+    if (m.pending || flag < 0) {
+        m.time = reached;
+        m.fail("CVode", flag);
+    }
+    m.time = reached;
+    const double* data = N_VGetArrayPointer(m.state);
+    std::copy(data, data + m.size, y);
+    if (flag == CV_ROOT_RETURN) return {reached, true};
+    return {target, false};
+}
+
+void CvodeIntegrator::root_flags(int* flags) const {
+    if (CVodeGetRootInfo(impl_->memory, flags) != CV_SUCCESS) std::fill(flags, flags + impl_->roots, 0);
+}
+
+void CvodeIntegrator::add_stats(SolverStats& stats) const {
+    Impl& m = *impl_;
+    long steps = m.steps, rhs = m.rhs, n = 0;
+    if (m.memory && CVodeGetNumSteps(m.memory, &n) == CV_SUCCESS) steps += n;
+    if (m.memory && CVodeGetNumRhsEvals(m.memory, &n) == CV_SUCCESS) rhs += n;
+    stats.steps += steps;
+    stats.rhs_evaluations += rhs;
+    stats.reinitialisations += m.starts;
+}
+
+}  // namespace granpress::medium

@@ -1,0 +1,48 @@
+#pragma once
+// Exact affine die kinematics (DESIGN 1.6): axial stretch λ = H/H0, no lateral strain. A pair at
+// initial centre distance r and initial orientation cosine c = cos θ0 to the punch axis is at
+// distance r·s(λ, c) with s = √(1 − (1 − λ²) c²). Pure inline functions, no state.
+#include <cmath>
+#include <limits>
+
+namespace granpress::medium {
+
+// s(λ, c): ratio of current to initial centre distance of a pair under uniaxial stretch λ.
+inline double stretch_factor(double stretch, double orientation_cosine) {
+    const double c2 = orientation_cosine * orientation_cosine;
+    return std::sqrt(1.0 - (1.0 - stretch * stretch) * c2);
+}
+
+// ds/dλ = λc²/s: how fast the pair closes as the punch moves.
+inline double stretch_factor_rate(double stretch, double orientation_cosine, double s) {
+    return stretch * orientation_cosine * orientation_cosine / s;
+}
+
+// Current orientation: cos θ = λc/s, sin θ = √(1 − c²)/s (since s² − λ²c² = 1 − c²).
+inline double current_cosine(double stretch, double orientation_cosine, double s) {
+    return stretch * orientation_cosine / s;
+}
+inline double current_sine(double orientation_cosine, double s) {
+    return std::sqrt(std::max(0.0, 1.0 - orientation_cosine * orientation_cosine)) / s;
+}
+
+// Overlap of a pair whose radii sum to `contact_distance` (2R monodisperse).
+inline double affine_overlap(double contact_distance, double initial_distance, double stretch,
+                             double orientation_cosine) {
+    return contact_distance - initial_distance * stretch_factor(stretch, orientation_cosine);
+}
+
+// The stretch at which a pair reaches overlap δ*: λ² = 1 − [1 − ((2R − δ*)/r)²]/c² (DESIGN 1.6).
+// Returns NaN when the pair never reaches δ* under compression (λ > 0); λ > 1 means it is already
+// past δ* in the initial bed. Used for onset (δ* = 0 or δp), yield (δy) and cap (δe) breakpoints.
+inline double stretch_at_overlap(double contact_distance, double initial_distance, double orientation_cosine,
+                                 double target_overlap) {
+    const double q = (contact_distance - target_overlap) / initial_distance;
+    const double c2 = orientation_cosine * orientation_cosine;
+    if (c2 <= 0.0) return std::numeric_limits<double>::quiet_NaN();  // lateral pairs never close
+    const double lambda2 = 1.0 - (1.0 - q * q) / c2;
+    if (!(lambda2 > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+    return std::sqrt(lambda2);
+}
+
+}  // namespace granpress::medium

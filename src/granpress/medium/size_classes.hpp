@@ -1,0 +1,27 @@
+#pragma once
+// Size classes of the medium and how often each pair of classes is in contact.
+#include <vector>
+
+#include "granpress/material/material.hpp"
+#include "granpress/medium/medium_model.hpp"
+
+namespace granpress::medium {
+
+// Pair-contact-frequency rule ("surface rule"): a contact end lands on class i in proportion to
+// that class's share of the particle surface, s_i = n_i R_i² / Σ n_j R_j² (n by number). The
+// share of all contacts between classes i ≤ j is then (2 − δij) s_i s_j, which sums to 1 and
+// gives class i the coordination Z R_i²/⟨R²⟩ (big granules have more neighbours, as in a real
+// bed). Monodisperse: one pair type with share 1.
+struct ClassSet {
+    std::vector<SizeClass> classes;
+    std::vector<double> number_fraction;
+    std::vector<double> surface_share;
+    double mean_particle_volume = 0.0;  // Σ n_i (4/3)π R_i³
+};
+
+ClassSet make_class_set(const std::vector<SizeClass>& classes);
+
+// Pair types of one material over the class set, each with its own contact law (DESIGN 1.1, 1.3).
+std::vector<PairType> make_pair_types(const Material& material, NormalModel model, const ClassSet& set);
+
+}  // namespace granpress::medium
