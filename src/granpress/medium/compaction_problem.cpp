@@ -67,6 +67,14 @@ BedStress CompactionProblem::bed(double stretch, const double* y, double& slidin
     return b;
 }
 
+void CompactionProblem::tangential_forces(double stretch, const double* y, double* out) const {
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
+        const Cohort& c = model_.cohorts[k];
+        const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
+        out[k] = frictional_ ? tangential_force(k, p, y) : 0.0;
+    }
+}
+
 double CompactionProblem::upper_pressure(double stretch, const double* y) const {
     double sliding = 0.0;
     const BedStress b = bed(stretch, y, sliding);
@@ -147,11 +155,24 @@ void CompactionProblem::absolute_tolerances(double* atol) const {
     if (!frictional_) return;
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-        // Tangential forces: a millionth of the yield force (ξ, in metres, uses the same number
-        // times the yield overlap scale; the smaller one binds).
-        const double force_scale = pair.law.normal.yield_force > 0.0 ? pair.law.normal.yield_force
-                                                                      : pair.law.normal.hertz_coefficient * 1e-9;
-        atol[1 + k] = std::min(1e-9 * force_scale, 1e-9 * pair.contact_distance * 1e-3);
+        // Tangential forces to 1e-9 of the force at 1e-3 relative overlap (the yield force scale of
+        // granules); in the ξ form (metres) the same force over the tangential stiffness there.
+        const double overlap = 1e-3 * pair.contact_distance;
+        const double force = pair.law.normal.hertz_coefficient * overlap * std::sqrt(overlap);
+        const double stiffness = contact::tangential_stiffness(pair.law.tangential,
+                                                               std::sqrt(pair.law.normal.effective_radius * overlap));
+        atol[1 + k] = 1e-9 * (unloading_form(phase_) ? force / stiffness : force);
+    }
+}
+
+void CompactionProblem::root_directions(int* directions) const {
+    directions[0] = direction_ < 0.0 ? 1 : -1;  // loading: pressure rises to the target; unloading: falls
+    if (!frictional_) return;
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
+        int* d = directions + 1 + 2 * k;
+        if (mode_[k] == TangentialMode::stick) d[0] = d[1] = -1;  // |T| reaching μFn from inside
+        else if (mode_[k] == TangentialMode::inactive) d[0] = d[1] = 0;
+        else d[0] = 1, d[1] = 0;  // re-stick margin becoming positive
     }
 }
 
@@ -251,7 +272,13 @@ void CompactionProblem::apply_events(const int* flags, double stretch, double* y
         const int onset_forward = flags[1 + 2 * k], onset_backward = flags[2 + 2 * k];
         if (!onset_forward && !onset_backward) continue;
         if (mode_[k] == TangentialMode::stick) {
-            mode_[k] = onset_forward ? TangentialMode::slip_forward : TangentialMode::slip_backward;
+            // Slide only if sticking cannot keep T inside the cone from here on; else stay stuck at the limit.
+            const Cohort& c = model_.cohorts[k];
+            const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
+            const double sign = onset_forward ? 1.0 : -1.0;
+            const CohortPoint ahead = evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11);
+            if (restick_margin(k, ahead, sign) <= 0.0)
+                mode_[k] = onset_forward ? TangentialMode::slip_forward : TangentialMode::slip_backward;
         } else if (mode_[k] != TangentialMode::inactive && onset_forward) {
             const Cohort& c = model_.cohorts[k];
             const CohortPoint here = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);

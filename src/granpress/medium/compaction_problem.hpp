@@ -29,6 +29,7 @@ public:
     void rhs(double stretch, const double* y, double* ydot) override;
     void roots(double stretch, const double* y, double* g) override;
     void absolute_tolerances(double* atol) const override;
+    void root_directions(int* directions) const override;
 
     // Starts a phase at `stretch` (the state y is converted in place between the T and ξ forms,
     // histories are advanced to the reversal point, modes re-decided for the new direction).
@@ -48,6 +49,9 @@ public:
     double direction() const { return direction_; }
     // Full bulk state for output (allocation-free).
     CurvePoint point(double stretch, const double* y) const;
+    // Tangential force of every cohort (0 for those out of contact) into `out` (size: cohorts).
+    void tangential_forces(double stretch, const double* y, double* out) const;
+    TangentialMode mode(std::size_t cohort) const { return mode_[cohort]; }
     // Upper-punch pressure only (cheaper: no output fields).
     double upper_pressure(double stretch, const double* y) const;
 

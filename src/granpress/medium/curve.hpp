@@ -63,6 +63,9 @@ struct Curve {
     double peak_pressure = 0.0;    // upper-punch pressure there
     double unload_end_stretch = 1.0;  // λ where unloading ended (1e-4 of peak)
     std::vector<std::string> warnings;
+    // Tangential force of every cohort at the end of loading (integrators only; the cohort order of
+    // MediumModel::cohorts), for checks against the 1-D quadrature and for DEM comparisons.
+    std::vector<double> peak_tangential_force;
 };
 
 // Stops when loading cannot reach the target (above the density the model allows).

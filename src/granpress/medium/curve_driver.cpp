@@ -127,6 +127,8 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
                                      "D = {:g}, the highest density it represents",
                                      *request.target_pressure * 1e-6, curve.points.back().upper_punch_pressure * 1e-6,
                                      max_modelled_density));
+    curve.peak_tangential_force.resize(model.cohorts.size());
+    problem.tangential_forces(load.stretch, y.data(), curve.peak_tangential_force.data());
     curve.peak_stretch = load.stretch;
     curve.peak_pressure = curve.points.back().upper_punch_pressure;
     curve.unload_end_stretch = load.stretch;

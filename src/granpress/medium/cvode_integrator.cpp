@@ -6,6 +6,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <fmt/format.h>
@@ -55,6 +56,13 @@ struct CvodeIntegrator::Impl {
     }
     void check(const char* call, int flag) {
         if (flag < 0) fail(call, flag);
+    }
+    std::vector<int> directions;
+    void set_directions() {
+        if (roots == 0) return;
+        directions.resize(static_cast<std::size_t>(roots));
+        system->root_directions(directions.data());
+        check("CVodeSetRootDirection", CVodeSetRootDirection(memory, directions.data()));
     }
 };
 
@@ -115,6 +123,9 @@ void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0
         m.accumulate();
         std::copy(y0, y0 + n, N_VGetArrayPointer(m.state));
         m.check("CVodeReInit", CVodeReInit(m.memory, stretch0, m.state));
+        system.absolute_tolerances(N_VGetArrayPointer(m.tolerances));
+        m.check("CVodeSVtolerances", CVodeSVtolerances(m.memory, m.relative_tolerance, m.tolerances));
+        m.set_directions();
         return;
     }
     m.accumulate();
@@ -137,10 +148,16 @@ void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0
     m.check("CVodeSetNonlinearSolver", CVodeSetNonlinearSolver(m.memory, m.solver));
     m.check("CVodeSetMaxNumSteps", CVodeSetMaxNumSteps(m.memory, m.max_steps));
     if (m.roots > 0) m.check("CVodeRootInit", CVodeRootInit(m.memory, m.roots, root_trampoline));
+    m.set_directions();
 }
 
 AdvanceResult CvodeIntegrator::advance(double target, double* y) {
     Impl& m = *impl_;
+    if (std::abs(target - m.time) <= 1e-14 * std::max(1.0, std::abs(target))) {  // already there (an event at a breakpoint)
+        const double* data = N_VGetArrayPointer(m.state);
+        std::copy(data, data + m.size, y);
+        return {target, false};
+    }
     // Never step past the target: targets are breakpoints where the right-hand side has kinks.
     m.check("CVodeSetStopTime", CVodeSetStopTime(m.memory, target));
     double reached = m.time;

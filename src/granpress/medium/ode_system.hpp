@@ -16,7 +16,10 @@ public:
     virtual void rhs(double stretch, const double* y, double* ydot) = 0;
     // Event functions g_i(λ, y); an event is a sign change of any of them.
     virtual void roots(double stretch, const double* y, double* g) = 0;
-    // Per-component absolute tolerance.
+    // Which crossings count: +1 rising only, −1 falling only, 0 both. A mode switch leaves its new
+    // event function at ≈ 0 moving away from zero; the direction keeps rounding from firing it again.
+    virtual void root_directions(int* directions) const = 0;
+    // Per-component absolute tolerance (may change with the phase: re-read at every start).
     virtual void absolute_tolerances(double* atol) const = 0;
 };
 

@@ -21,7 +21,13 @@ struct OdeintIntegrator::Impl {
     Stepper stepper;
     State scratch, atol_scale;
     std::vector<double> g_old, g_new, g_mid;
-    std::vector<int> flags;
+    std::vector<int> flags, directions;
+    // A crossing of g from a to b that counts for the direction d (CVODE's convention).
+    bool crossing(std::size_t k, double a, double b) const {
+        const int d = directions[k];
+        const bool rising = a < 0.0 && b >= 0.0, falling = a > 0.0 && b <= 0.0;
+        return d > 0 ? rising : d < 0 ? falling : (rising || falling);
+    }
     double time = 0.0, direction = -1.0, initial_step = 0.0;
     long steps = 0, rhs = 0, starts = 0;
     bool fresh = true;
@@ -56,13 +62,15 @@ void OdeintIntegrator::start(OdeSystem& system, double stretch0, const double* y
     m.g_new.resize(static_cast<std::size_t>(r));
     m.g_mid.resize(static_cast<std::size_t>(r));
     m.flags.assign(static_cast<std::size_t>(r), 0);
+    m.directions.assign(static_cast<std::size_t>(r), 0);
+    if (r) system.root_directions(m.directions.data());
 }
 
 AdvanceResult OdeintIntegrator::advance(double target, double* y) {
     Impl& m = *impl_;
     auto rhs = [&m](const State& x, State& dxdt, double t) { m.evaluate(x, dxdt, t); };
     const double span = target - m.time;
-    if (span == 0.0) {
+    if (std::abs(span) <= 1e-14 * std::max(1.0, std::abs(target))) {
         std::copy(m.scratch.begin(), m.scratch.end(), y);
         return {target, false};
     }
@@ -89,7 +97,7 @@ AdvanceResult OdeintIntegrator::advance(double target, double* y) {
             m.system->roots(t1, m.stepper.current_state().data(), m.g_new.data());
             for (int i = 0; i < r; ++i) {
                 const auto k = static_cast<std::size_t>(i);
-                if ((m.g_old[k] > 0.0 && m.g_new[k] <= 0.0) || (m.g_old[k] < 0.0 && m.g_new[k] >= 0.0)) crossed = true;
+                if (m.crossing(k, m.g_old[k], m.g_new[k])) crossed = true;
             }
         }
         if (crossed) {
@@ -103,7 +111,7 @@ AdvanceResult OdeintIntegrator::advance(double target, double* y) {
                 bool left = false;
                 for (int i = 0; i < r; ++i) {
                     const auto k = static_cast<std::size_t>(i);
-                    if ((ga[k] > 0.0 && m.g_mid[k] <= 0.0) || (ga[k] < 0.0 && m.g_mid[k] >= 0.0)) left = true;
+                    if (m.crossing(k, ga[k], m.g_mid[k])) left = true;
                 }
                 if (left) {
                     b = mid;
@@ -115,7 +123,7 @@ AdvanceResult OdeintIntegrator::advance(double target, double* y) {
             }
             for (int i = 0; i < r; ++i) {
                 const auto k = static_cast<std::size_t>(i);
-                m.flags[k] = ((ga[k] > 0.0 && m.g_new[k] <= 0.0) || (ga[k] < 0.0 && m.g_new[k] >= 0.0)) ? 1 : 0;
+                m.flags[k] = m.crossing(k, ga[k], m.g_new[k]) ? 1 : 0;
             }
             m.stepper.calc_state(b, m.scratch);
             m.time = b;
