@@ -48,7 +48,9 @@ TEST_CASE("frictionless: CVODE and Odeint agree with the closed-form evaluation 
     const Material m = test_material();
     for (double slope : {0.0, 12.0}) {
         const MediumModel model = build_medium_model(m, test_settings(NormalModel::thornton_ning_capped, slope));
-        const CurveRequest request = load_unload(200e6);
+        CurveRequest request = load_unload(200e6);
+        // The net punch work is a small difference of load and unload work: integrate tightly.
+        request.relative_tolerance = 1e-10;
         const Curve oracle = run_curve(model, request, IntegratorKind::algebraic);
         for (IntegratorKind kind : {IntegratorKind::cvode, IntegratorKind::odeint}) {
             INFO(integrator_name(kind) << ", slope " << slope);

@@ -128,7 +128,10 @@ void CompactionProblem::roots(double stretch, const double* y, double* g) {
     if (!frictional_) return;
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         double* gk = g + 1 + 2 * k;
-        gk[0] = gk[1] = 1.0;
+        // Inactive and sliding cohorts share the directions (rising, any) and signs (g0 < 0, g1 > 0),
+        // so that onset and contact loss of a sliding contact need no restart of the integrator.
+        gk[0] = -1.0;
+        gk[1] = 1.0;
         if (mode_[k] == TangentialMode::inactive) continue;
         const Cohort& c = model_.cohorts[k];
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
@@ -171,8 +174,7 @@ void CompactionProblem::root_directions(int* directions) const {
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         int* d = directions + 1 + 2 * k;
         if (mode_[k] == TangentialMode::stick) d[0] = d[1] = -1;  // |T| reaching μFn from inside
-        else if (mode_[k] == TangentialMode::inactive) d[0] = d[1] = 0;
-        else d[0] = 1, d[1] = 0;  // re-stick margin becoming positive
+        else d[0] = 1, d[1] = 0;  // re-stick margin becoming positive (inactive: constant −1, never)
     }
 }
 
@@ -204,6 +206,8 @@ void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
 
 std::vector<double> CompactionProblem::breakpoints(double stretch, double limit) const {
     std::vector<double> out;
+    // Frictionless, the right-hand side (the punch work) is continuous: no modes, no breakpoints.
+    if (!frictional_) return out;
     auto consider = [&](const PairType& pair, const Cohort& c, double overlap) {
         const double l = stretch_at_overlap(pair.contact_distance, c.initial_distance, c.orientation_cosine, overlap);
         if (!std::isfinite(l)) return;
@@ -260,7 +264,8 @@ bool CompactionProblem::update_modes(double stretch, double* y) {
             }
         }
         if (next == TangentialMode::inactive && frictional_) y[1 + k] = 0.0;
-        if (next != mode_[k]) changed = true;
+        // Only a switch into or out of sticking changes the right-hand side or the event directions.
+        if (next != mode_[k] && (next == TangentialMode::stick || mode_[k] == TangentialMode::stick)) changed = true;
         mode_[k] = next;
     }
     return changed;

@@ -29,7 +29,7 @@ struct CurveRequest {
     bool reload = false;
     int points = 100;  // output points per phase (the events and phase ends are added)
     DieColumn die;     // die-wall friction (Janssen); diameter 0 = none
-    double relative_tolerance = 1e-9;  // integrators (CVODE, Odeint)
+    double relative_tolerance = 1e-8;  // integrators (CVODE, Odeint)
     double absolute_tolerance_force = 1e-12;  // N, for the tangential forces
 };
 

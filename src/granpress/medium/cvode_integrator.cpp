@@ -28,6 +28,7 @@ struct CvodeIntegrator::Impl {
     std::exception_ptr pending;  // an exception thrown inside a callback, rethrown after CVode returns
     std::string last_error;      // CVODE's own message
     long steps = 0, rhs = 0, starts = 0;
+    double initial_step = 0.0;
 
     void free_solver() {
         if (memory) CVodeFree(&memory);
@@ -121,8 +122,13 @@ void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0
     if (m.memory && n == m.size && system.root_count() == m.roots) {
         // Same problem, new mode: CVodeReInit keeps the allocations (DESIGN 1.6: reinit at mode switches).
         m.accumulate();
+        double last_step = 0.0;
+        CVodeGetLastStep(m.memory, &last_step);
         std::copy(y0, y0 + n, N_VGetArrayPointer(m.state));
         m.check("CVodeReInit", CVodeReInit(m.memory, stretch0, m.state));
+        // Restart near the last step size rather than from CVODE's tiny first-step estimate:
+        // the solution is smooth across a mode switch except in the one cohort that switched.
+        m.initial_step = 0.1 * std::abs(last_step);  // signed at the first advance (the direction may flip)
         system.absolute_tolerances(N_VGetArrayPointer(m.tolerances));
         m.check("CVodeSVtolerances", CVodeSVtolerances(m.memory, m.relative_tolerance, m.tolerances));
         m.set_directions();
@@ -157,6 +163,11 @@ AdvanceResult CvodeIntegrator::advance(double target, double* y) {
         const double* data = N_VGetArrayPointer(m.state);
         std::copy(data, data + m.size, y);
         return {target, false};
+    }
+    if (m.initial_step > 0.0) {
+        const double span = target - m.time;
+        m.check("CVodeSetInitStep", CVodeSetInitStep(m.memory, std::copysign(std::min(m.initial_step, 0.5 * std::abs(span)), span)));
+        m.initial_step = 0.0;
     }
     // Never step past the target: targets are breakpoints where the right-hand side has kinks.
     m.check("CVodeSetStopTime", CVodeSetStopTime(m.memory, target));
