@@ -24,4 +24,5 @@ double representative_radius(const Material& m);
 
 namespace granpress::cli::commands {
 void add_contact(CLI::App& app);
+void add_curve(CLI::App& app);
 }  // namespace granpress::cli::commands
