@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     install_interrupt_handlers();
     app.set_version_flag("--version", GRANPRESS_VERSION);
     cli::commands::add_contact(app);
+    cli::commands::add_curve(app);
     cli::commands::add_fit(app);
     try {
         app.parse(argc, argv);
