@@ -26,4 +26,5 @@ namespace granpress::cli::commands {
 void add_contact(CLI::App& app);
 void add_curve(CLI::App& app);
 void add_fit(CLI::App& app);
+void add_screen(CLI::App& app);
 }  // namespace granpress::cli::commands

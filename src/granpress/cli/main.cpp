@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     cli::commands::add_contact(app);
     cli::commands::add_curve(app);
     cli::commands::add_fit(app);
+    cli::commands::add_screen(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -46,6 +46,10 @@ const toml::node* CardTable::node(std::string_view key) const {
 }
 
 bool CardTable::has(std::string_view key) const { return table_->contains(key); }
+bool CardTable::is_table(std::string_view key) const {
+    const toml::node* n = table_->get(key);
+    return n && n->is_table();
+}
 
 std::string CardTable::where(std::string_view key) const {
     const toml::node* n = table_->get(key);

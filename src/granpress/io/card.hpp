@@ -45,6 +45,7 @@ public:
     const std::string& file() const { return file_; }
     const std::string& section() const { return section_; }
     bool has(std::string_view key) const;
+    bool is_table(std::string_view key) const;
 
     // A quantity with units (or an SI number); required unless read through the optional_ form.
     double quantity(std::string_view key, const Dimension& dimension, const Range& range) const;

@@ -57,7 +57,8 @@ Axis read_axis(const CardTable& vary, const std::string& column, std::size_t com
                                 : axis.key == "true_density" ? dim::density
                                 : (axis.key == "young_modulus" || axis.key == "yield_pressure") ? dim::pressure
                                 : dim::none;
-    if (auto range = vary.subtable(column)) {
+    if (vary.is_table(column)) {
+        const auto range = vary.subtable(column);
         // { from, to, steps }: evenly spaced, both ends included.
         const double from = range->quantity("from", dimension, Range{});
         const double to = range->quantity("to", dimension, Range{});

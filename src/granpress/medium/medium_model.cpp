@@ -111,15 +111,15 @@ void check(const MediumSettings& s) {
 
 }  // namespace
 
-MediumModel build_medium_model(const Material& material, const MediumSettings& settings) {
+MediumModel build_medium_model(const Formulation& formulation, const MediumSettings& settings) {
     check(settings);
     MediumModel m;
-    m.material = material;
+    m.formulation = formulation;
     m.settings = settings;
     if (settings.closure.kind == ClosureKind::neighbour_shell && !settings.closure.table_count.empty())
         m.settings.closure.initial_coordination = settings.closure.table_count.front();
-    const ClassSet set = make_class_set(material.size.to_classes(settings.size_classes));
-    m.pairs = make_pair_types(material, settings.model, set);
+    const ClassSet set = make_class_set(formulation, settings.size_classes);
+    m.pairs = make_pair_types(formulation, settings.model, set);
     m.mean_particle_volume = set.mean_particle_volume;
     m.particles_per_solid_volume = 1.0 / set.mean_particle_volume;
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "granpress/contact/contact_law.hpp"
+#include "granpress/material/formulation.hpp"
 #include "granpress/material/material.hpp"
 #include "granpress/medium/settings.hpp"
 
@@ -34,7 +35,7 @@ struct Cohort {
 };
 
 struct MediumModel {
-    Material material;
+    Formulation formulation;
     MediumSettings settings;
     std::vector<PairType> pairs;
     std::vector<Cohort> cohorts;
@@ -44,7 +45,10 @@ struct MediumModel {
 };
 
 // InputError for settings the model cannot represent (node counts, a table that is not monotone…).
-MediumModel build_medium_model(const Material& material, const MediumSettings& settings);
+MediumModel build_medium_model(const Formulation& formulation, const MediumSettings& settings);
+inline MediumModel build_medium_model(const Material& material, const MediumSettings& settings) {
+    return build_medium_model(Formulation::single(material), settings);
+}
 
 // Gauss–Legendre nodes and weights on [a, b] (GSL), weights summing to b − a.
 void gauss_legendre(int count, double a, double b, std::vector<double>& nodes, std::vector<double>& weights);

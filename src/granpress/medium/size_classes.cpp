@@ -12,6 +12,7 @@ ClassSet make_class_set(const std::vector<SizeClass>& classes) {
     if (classes.empty()) throw InputError("size distribution gives no classes");
     ClassSet set;
     set.classes = classes;
+    set.component.assign(classes.size(), 0);
     double number_total = 0.0, surface_total = 0.0;
     for (const auto& c : classes) {
         const double r = 0.5 * c.diameter;
@@ -29,7 +30,23 @@ ClassSet make_class_set(const std::vector<SizeClass>& classes) {
     return set;
 }
 
-std::vector<PairType> make_pair_types(const Material& material, NormalModel model, const ClassSet& set) {
+ClassSet make_class_set(const Formulation& formulation, int classes_per_component) {
+    if (formulation.components.empty()) throw InputError("a formulation needs at least one component");
+    const std::vector<double> volume = formulation.volume_fractions();
+    std::vector<SizeClass> classes;
+    std::vector<int> component;
+    for (std::size_t k = 0; k < formulation.components.size(); ++k)
+        for (SizeClass c : formulation.components[k].material.size.to_classes(classes_per_component)) {
+            c.volume_fraction *= volume[k];
+            classes.push_back(c);
+            component.push_back(static_cast<int>(k));
+        }
+    ClassSet set = make_class_set(classes);
+    set.component = std::move(component);
+    return set;
+}
+
+std::vector<PairType> make_pair_types(const Formulation& formulation, NormalModel model, const ClassSet& set) {
     std::vector<PairType> out;
     const int n = static_cast<int>(set.classes.size());
     for (int i = 0; i < n; ++i) {
@@ -41,8 +58,10 @@ std::vector<PairType> make_pair_types(const Material& material, NormalModel mode
             p.radius_b = 0.5 * set.classes[j].diameter;
             p.contact_distance = p.radius_a + p.radius_b;
             p.share = (i == j ? 1.0 : 2.0) * set.surface_share[i] * set.surface_share[j];
-            const auto pair = contact::particle_pair(material, p.radius_a, material, p.radius_b);
-            p.law = contact::make_contact_law(pair, model, material.rolling);
+            const Material& a = formulation.components[static_cast<std::size_t>(set.component[static_cast<std::size_t>(i)])].material;
+            const Material& b = formulation.components[static_cast<std::size_t>(set.component[static_cast<std::size_t>(j)])].material;
+            const auto pair = contact::particle_pair(a, p.radius_a, b, p.radius_b);
+            p.law = contact::make_contact_law(pair, model, a.rolling);
             // On every Hertz-type branch (elastic, unloading, capped) kn = 2E*a and kt = (16/3)G*a.
             p.elastic_stiffness_ratio = 2.0 * pair.effective_modulus / p.law.tangential.stiffness_per_radius;
             // Fn/kt = (2/3)(kn/kt)(δ − δp) on those branches (seed eqs. 4 and 6).

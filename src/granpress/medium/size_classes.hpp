@@ -2,6 +2,7 @@
 // Size classes of the medium and how often each pair of classes is in contact.
 #include <vector>
 
+#include "granpress/material/formulation.hpp"
 #include "granpress/material/material.hpp"
 #include "granpress/medium/medium_model.hpp"
 
@@ -12,16 +13,23 @@ namespace granpress::medium {
 // share of all contacts between classes i ≤ j is then (2 − δij) s_i s_j, which sums to 1 and
 // gives class i the coordination Z R_i²/⟨R²⟩ (big granules have more neighbours, as in a real
 // bed). Monodisperse: one pair type with share 1.
+// Mixtures: every component contributes its own classes (volume fractions scaled by the
+// component's share of the solid volume) and the same rule runs over all of them, so components
+// touch each other in proportion to their surface (random mixing). One component of fraction 1
+// gives exactly the single-material classes.
 struct ClassSet {
     std::vector<SizeClass> classes;
+    std::vector<int> component;  // index into the formulation's components, per class
     std::vector<double> number_fraction;
     std::vector<double> surface_share;
     double mean_particle_volume = 0.0;  // Σ n_i (4/3)π R_i³
 };
 
 ClassSet make_class_set(const std::vector<SizeClass>& classes);
+ClassSet make_class_set(const Formulation& formulation, int classes_per_component);
 
-// Pair types of one material over the class set, each with its own contact law (DESIGN 1.1, 1.3).
-std::vector<PairType> make_pair_types(const Material& material, NormalModel model, const ClassSet& set);
+// Pair types over the class set, each with the contact law of its two materials and sizes
+// (DESIGN 1.1, 1.3).
+std::vector<PairType> make_pair_types(const Formulation& formulation, NormalModel model, const ClassSet& set);
 
 }  // namespace granpress::medium
