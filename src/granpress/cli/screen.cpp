@@ -48,7 +48,7 @@ std::vector<std::string> header_of(const io::ScreenCard& grid) {
     for (double d : grid.target_densities) h.push_back(fmt::format("pressure_at_density_{:g}_Pa", d));
     for (const char* c : {"heckel_yield_pressure_Pa", "kawakita_a", "kawakita_b_per_Pa", "elastic_recovery",
                           "radial_to_axial_ratio", "lower_to_upper_punch_ratio", "max_relative_density",
-                          "peak_pressure_Pa", "solve_seconds", "status"})
+                          "peak_pressure_Pa", "status"})
         h.emplace_back(c);
     return h;
 }
@@ -66,10 +66,10 @@ std::vector<io::CsvCell> row_of(const io::ScreenRow& row, const analysis::Screen
         cells.push_back(ok ? number_or_blank(r.pressure_at_density[i]) : io::CsvCell(std::string()));
     if (ok) {
         for (const auto& v : {r.heckel_yield_pressure, r.kawakita_a, r.kawakita_b, r.elastic_recovery}) cells.push_back(number_or_blank(v));
-        for (double v : {r.radial_to_axial_ratio, r.lower_to_upper_ratio, r.max_density, r.peak_pressure, r.solve_seconds})
+        for (double v : {r.radial_to_axial_ratio, r.lower_to_upper_ratio, r.max_density, r.peak_pressure})
             cells.push_back(v);
     } else {
-        for (int i = 0; i < 9; ++i) cells.push_back(std::string());
+        for (int i = 0; i < 8; ++i) cells.push_back(std::string());
     }
     // The status is the last column; commas would break the CSV.
     std::string status = r.status;

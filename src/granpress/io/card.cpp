@@ -232,8 +232,14 @@ std::vector<CardTable> CardTable::table_array(std::string_view key) const {
 }
 
 std::vector<std::string> CardTable::keys() const {
+    // In the order they appear in the file (toml++ iterates sorted), so that tables built from a
+    // card (a screen's columns) follow the author's order.
+    std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::string>> ordered;
+    for (auto&& [k, v] : *table_)
+        ordered.push_back({{k.source().begin.line, k.source().begin.column}, std::string(k.str())});
+    std::stable_sort(ordered.begin(), ordered.end(), [](auto& a, auto& b) { return a.first < b.first; });
     std::vector<std::string> out;
-    for (auto&& [k, v] : *table_) out.emplace_back(k.str());
+    for (auto& [position, key] : ordered) out.push_back(std::move(key));
     return out;
 }
 

@@ -1,0 +1,58 @@
+// `granpress screen` as a user runs it: the table does not depend on the thread count, a failing
+// row is reported in its status column, an interruption leaves a .partial table and exit 130.
+#include <catch2/catch.hpp>
+
+#include "granpress/io/csv.hpp"
+#include "run_granpress.hpp"
+
+using namespace granpress;
+using namespace granpress::test;
+
+namespace {
+std::string grid_text(const std::string& vary) {
+    const std::string root = fs::current_path().string();
+    return "base = \"" + root + "/models/materials/mcc-granules.toml\"\nscenario = \"" + root +
+           "/models/scenarios/die-small.toml\"\n[vary]\nsliding_friction = [0.0]\nwall_friction = [0.0]\n" + vary +
+           "\n[targets]\npressures = [\"50 MPa\", \"100 MPa\"]\ndensities = [0.8]\n";
+}
+}  // namespace
+
+TEST_CASE("screen: same table with 1 and 2 threads; a bad row is reported and the table goes on", "[cli][screen]") {
+    Scratch scratch("screen_threads");
+    const auto grid = scratch.write("grid.toml", grid_text("yield_pressure = [\"60 MPa\", \"90 MPa\", \"120 MPa\"]\n"
+                                                           "max_plastic_indentation_ratio = [0.22, 1e-6]"));
+    const auto one = scratch.dir / "one.csv", two = scratch.dir / "two.csv";
+    Run r = run_granpress("screen --grid " + quoted(grid.string()) + " --threads 1 --out " + quoted(one.string()), scratch);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    r = run_granpress("screen --grid " + quoted(grid.string()) + " --threads 2 --out " + quoted(two.string()) +
+                          " --markdown " + quoted((scratch.dir / "t.md").string()),
+                      scratch);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(slurp(one) == slurp(two));
+    const auto table = io::read_csv(one.string());
+    REQUIRE(table.cells.size() == 6);
+    const int status = table.column("status");
+    CHECK(table.cells[0][static_cast<std::size_t>(status)] == "ok");
+    CHECK_THAT(table.cells[1][static_cast<std::size_t>(status)], Catch::Contains("bad input"));
+    // Density at 50 MPa is below density at 100 MPa on every good row.
+    const auto d50 = table.column("density_at_50MPa"), d100 = table.column("density_at_100MPa");
+    for (std::size_t i = 0; i < 6; i += 2)
+        CHECK(std::stod(table.cells[i][static_cast<std::size_t>(d50)]) < std::stod(table.cells[i][static_cast<std::size_t>(d100)]));
+}
+
+TEST_CASE("screen: SIGINT leaves a .partial table, no final table, exit 130", "[cli][screen]") {
+    Scratch scratch("screen_interrupt");
+    const auto grid = scratch.write("grid.toml", grid_text("yield_pressure = { from = \"50 MPa\", to = \"150 MPa\", steps = 2000 }"));
+    const auto out = scratch.dir / "t.csv";
+    const Run r = run_granpress("screen --grid " + quoted(grid.string()) + " --threads 2 --out " + quoted(out.string()) +
+                                    " 2>" + quoted((scratch.dir / "screen.err").string()) + " & pid=$!; sleep 1; kill -INT $pid; wait $pid; exit $?",
+                                scratch);
+    INFO(r.err);
+    CHECK(r.exit_code == 130);
+    CHECK_FALSE(fs::exists(out));
+    REQUIRE(fs::exists(out.string() + ".partial"));
+    const auto partial = io::read_csv(out.string() + ".partial");
+    CHECK(partial.cells.size() > 0);
+    CHECK(partial.cells.size() < 2000);
+}
