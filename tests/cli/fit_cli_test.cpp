@@ -57,3 +57,18 @@ TEST_CASE("fit single-granule: bad data end with exit code 2 and a message", "[c
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains("displacement_m"));
 }
+
+TEST_CASE("fit bed: a profile in MPa, or a bad phase, ends with exit code 2", "[cli]") {
+    Scratch scratch("fit_bed_bad");
+    const auto mpa = scratch.write("mpa.csv", "relative_density,axial_pressure_Pa\n0.7,10\n0.75,20\n0.8,40\n0.85,80\n0.9,150\n");
+    Run r = run_granpress("fit bed --data " + quoted(mpa.string()) + " --material models/materials/mcc-granules.toml", scratch);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("in MPa"));
+    const auto phase = scratch.write("phase.csv", "relative_density,axial_pressure_Pa,phase\n0.7,1e7,load\n0.75,2e7,lod\n");
+    r = run_granpress("fit bed --data " + quoted(phase.string()) + " --material models/materials/mcc-granules.toml", scratch);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("phase.csv:3"));
+    r = run_granpress("fit bed --data " + quoted(phase.string()) + " --material models/materials/mcc-granules.toml --free Q", scratch);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("allowed: Py, kappa_e, E"));
+}

@@ -1,13 +1,17 @@
 // granpress fit: granule parameters from measured data (issue 6).
 //   fit single-granule: E and Py from one granule compressed between two platens.
+//   fit bed: free parameters from a measured bed profile, the effective medium as forward model.
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "granpress/analysis/bed_fit.hpp"
 #include "granpress/analysis/single_granule_fit.hpp"
 #include "granpress/cli/common.hpp"
 #include "granpress/core/error.hpp"
 #include "granpress/io/atomic_file.hpp"
 #include "granpress/io/csv.hpp"
+#include "granpress/io/medium_card.hpp"
+#include "granpress/io/scenario_card.hpp"
 #include "granpress/io/plot.hpp"
 
 namespace granpress::cli::commands {
@@ -68,6 +72,91 @@ void run_single_granule(const SingleGranuleOptions& o) {
     }
 }
 
+struct BedOptions {
+    std::string data, material, scenario, free = "Py", integrator = "cvode", json, out, plot;
+    int points = 400;
+};
+
+std::vector<std::string> free_parameters(const std::string& list) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = list.find(',', start);
+        std::string name = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        name.erase(0, name.find_first_not_of(' '));
+        name.erase(name.find_last_not_of(' ') + 1);
+        if (name == "Py") out.emplace_back("yield_pressure");
+        else if (name == "kappa_e") out.emplace_back("max_plastic_indentation_ratio");
+        else if (name == "E") out.emplace_back("young_modulus");
+        else throw InputError(fmt::format("option --free: unknown parameter \"{}\" (allowed: Py, kappa_e, E)", name));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+void run_bed(const BedOptions& o) {
+    const io::MaterialCard card = io::load_material_card(o.material);
+    analysis::BedFitSetup setup;
+    setup.start = card.material;
+    setup.free = free_parameters(o.free);
+    setup.request.points = o.points;
+    setup.integrator = o.integrator == "odeint"      ? medium::IntegratorKind::odeint
+                       : o.integrator == "algebraic" ? medium::IntegratorKind::algebraic
+                                                     : medium::IntegratorKind::cvode;
+    if (!o.scenario.empty()) {
+        const io::ScenarioCard scenario = io::load_scenario_card(o.scenario);
+        if (scenario.medium) io::read_medium_card(*scenario.medium, setup.settings);
+    }
+    const io::CsvData data = io::read_csv(o.data);
+    analysis::BedProfile profile{data.numbers("relative_density"), data.numbers("axial_pressure_Pa"), {}};
+    const int phase = data.column("phase");
+    for (std::size_t i = 0; i < profile.relative_density.size(); ++i) {
+        const std::string p = phase < 0 ? "load" : data.cells[i][static_cast<std::size_t>(phase)];
+        if (p != "load" && p != "unload")
+            throw InputError(fmt::format("{}:{}: phase \"{}\" is not load or unload", o.data, i + 2, p));
+        profile.unloading.push_back(p == "unload");
+    }
+    const auto fit = analysis::fit_bed(setup, profile);
+    if (!fit.converged)
+        throw NumericalError(fmt::format("bed fit did not converge after {} iterations: {}", fit.iterations, fit.message));
+
+    fmt::print("granpress fit bed: {} ({} points), forward model: effective medium ({})\n", o.data,
+               profile.relative_density.size(), o.integrator);
+    nlohmann::json summary;
+    summary["inputs"] = {{"data", o.data}, {"material", o.material}, {"scenario", o.scenario}, {"free", o.free},
+                         {"integrator", o.integrator}};
+    Material fitted = card.material;
+    for (const auto& p : fit.parameters) {
+        fmt::print("  {:<30} {:12.5g}   95% CI [{:.5g}, {:.5g}]\n", p.name, p.value, p.lower, p.upper);
+        summary[json_key(p.name)] = p.value;
+        summary["confidence_interval_95"][json_key(p.name)] = {p.lower, p.upper};
+        analysis::set_parameter(fitted, p.name, p.value);
+    }
+    fmt::print("  rms density residual {:.3g}, {} iterations\n", fit.rms_residual, fit.iterations);
+    summary["residual"] = {{"rms_relative_density", fit.rms_residual}, {"iterations", fit.iterations}};
+    if (!o.json.empty()) io::write_file_atomically(o.json, summary.dump(2) + "\n");
+
+    if (!o.out.empty() || !o.plot.empty()) {
+        const std::string csv = o.out.empty() ? o.plot + ".csv" : o.out;
+        const bool unload = std::find(profile.unloading.begin(), profile.unloading.end(), true) != profile.unloading.end();
+        const double peak = *std::max_element(profile.axial_pressure.begin(), profile.axial_pressure.end());
+        const medium::Curve curve = analysis::bed_curve(fitted, setup, peak, unload);
+        io::CsvTable table{{"relative_density", "axial_pressure_Pa", "series"}, {}};
+        for (std::size_t i = 0; i < profile.relative_density.size(); ++i)
+            table.add_row({profile.relative_density[i], profile.axial_pressure[i], std::string("measured")});
+        for (const auto& p : curve.points)
+            table.add_row({p.relative_density, p.upper_punch_pressure, std::string("fitted")});
+        io::write_csv(csv, table);
+        if (!o.plot.empty())
+            io::plot_png({o.plot, "bed compression: measured and fitted effective medium", "relative density D",
+                          "upper-punch pressure (MPa)",
+                          {{csv, "relative_density", "axial_pressure_Pa", "measured", 1.0, 1e-6, "series", "measured"},
+                           {csv, "relative_density", "axial_pressure_Pa", "fitted", 1.0, 1e-6, "series", "fitted"}},
+                          false});
+    }
+}
+
 }  // namespace
 
 void add_fit(CLI::App& app) {
@@ -84,6 +173,22 @@ void add_fit(CLI::App& app) {
     single->add_option("--out", o->out, "CSV of data and fitted force");
     single->add_option("--plot", o->plot, "PNG of data and fitted force");
     single->callback([o] { run_single_granule(*o); });
+
+    auto b = std::make_shared<BedOptions>();
+    CLI::App* bed = fit->add_subcommand(
+        "bed", "free parameters from a bed compression profile (CSV: relative_density, axial_pressure_Pa[, phase])");
+    bed->add_option("--data", b->data, "CSV with relative_density, axial_pressure_Pa and optional phase (load|unload)")
+        ->required();
+    bed->add_option("--material", b->material, "material card: start values and fixed parameters")->required();
+    bed->add_option("--scenario", b->scenario, "scenario card whose [medium] section sets the medium");
+    bed->add_option("--free", b->free, "parameters to fit, comma-separated: Py, kappa_e, E");
+    bed->add_option("--integrator", b->integrator, "forward-model solver (algebraic: frictionless cards only)")
+        ->check(CLI::IsMember({"cvode", "odeint", "algebraic"}));
+    bed->add_option("--points", b->points, "output points per phase of the forward model")->check(CLI::Range(50, 100000));
+    bed->add_option("--json", b->json, "fitted values, 95% confidence intervals and residual (JSON)");
+    bed->add_option("--out", b->out, "CSV of the measured and fitted curves");
+    bed->add_option("--plot", b->plot, "PNG of the measured and fitted curves");
+    bed->callback([b] { run_bed(*b); });
 }
 
 }  // namespace granpress::cli::commands
