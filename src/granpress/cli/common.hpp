@@ -24,4 +24,6 @@ double representative_radius(const Material& m);
 
 namespace granpress::cli::commands {
 void add_contact(CLI::App& app);
+void add_collide(CLI::App& app);
+void add_dem(CLI::App& app);
 }  // namespace granpress::cli::commands

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", GRANPRESS_VERSION);
     cli::commands::add_contact(app);
+    cli::commands::add_collide(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,35 @@
+#pragma once
+// The flat store of sphere–sphere contacts (DESIGN 1.7): candidate pairs (i < j) sorted by
+// (i, j), each with its history and the outcome of the last force evaluation. Rebuilding the
+// candidate list merges the old histories in; a history is dropped only by the physical rule of
+// DESIGN 1.2 (surfaces apart by more than g_hist), never because a pair left the skin.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "granpress/dem/contact_kernel.hpp"
+
+namespace granpress::dem {
+
+struct PairContacts {
+    std::vector<std::uint32_t> first, second;  // i < j
+    std::vector<ContactHistory> history;
+    // Outcome of the last evaluation (zero for pairs not touching).
+    std::vector<Vec3> force_on_first, torque_on_first, torque_on_second;
+    std::vector<double> normal_force, overlap, bound_stiffness, elastic_energy;
+    std::vector<contact::Regime> regime;
+
+    // Per-particle lists of (contact, is_first), each in increasing contact order, so that every
+    // particle sums its contacts in one fixed order whatever the thread count.
+    std::vector<std::uint32_t> particle_offset;
+    std::vector<std::uint32_t> particle_entry;  // contact index << 1 | (1 if the particle is first)
+
+    std::size_t size() const { return first.size(); }
+
+    // Replaces the candidate list by `pairs` (sorted, unique) for `particle_count` particles;
+    // histories of pairs present before are kept, and so are pairs absent from `pairs` whose
+    // history is still alive.
+    void rebuild(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t particle_count);
+};
+
+}  // namespace granpress::dem

@@ -1,0 +1,70 @@
+#include "granpress/dem/neighbour_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace granpress::dem {
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const std::vector<Vec3>& position,
+                                                                          const std::vector<double>& radius,
+                                                                          double skin) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    const std::size_t n = position.size();
+    if (n < 2) return pairs;
+    Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    Vec3 hi{-lo.x, -lo.y, -lo.z};
+    double r_max = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        lo = {std::min(lo.x, position[i].x), std::min(lo.y, position[i].y), std::min(lo.z, position[i].z)};
+        hi = {std::max(hi.x, position[i].x), std::max(hi.y, position[i].y), std::max(hi.z, position[i].z)};
+        r_max = std::max(r_max, radius[i]);
+    }
+    // A cell as wide as the largest cut-off: every candidate is in the 27 cells around.
+    // Never more than 1024 cells along an axis: a cloud spread out wide gets wider cells.
+    const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+    const double cell = std::max(2.0 * r_max + skin, extent / 1000.0);
+    auto cells_along = [&](double a, double b) { return static_cast<long>(std::floor((b - a) / cell)) + 1; };
+    const long nx = cells_along(lo.x, hi.x), ny = cells_along(lo.y, hi.y), nz = cells_along(lo.z, hi.z);
+    auto index_along = [&](double v, double a, long count) {
+        return std::clamp(static_cast<long>((v - a) / cell), 0L, count - 1);
+    };
+    std::vector<long> cell_of(n);
+    std::vector<std::uint32_t> count(static_cast<std::size_t>(nx * ny * nz) + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const long c = (index_along(position[i].z, lo.z, nz) * ny + index_along(position[i].y, lo.y, ny)) * nx +
+                       index_along(position[i].x, lo.x, nx);
+        cell_of[i] = c;
+        ++count[static_cast<std::size_t>(c) + 1];
+    }
+    for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+    std::vector<std::uint32_t> members(n);
+    {
+        std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) members[fill[static_cast<std::size_t>(cell_of[i])]++] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::uint32_t> partners;
+    for (std::size_t i = 0; i < n; ++i) {
+        const long c = cell_of[i];
+        const long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+        partners.clear();
+        for (long dz = -1; dz <= 1; ++dz)
+            for (long dy = -1; dy <= 1; ++dy)
+                for (long dx = -1; dx <= 1; ++dx) {
+                    const long x = cx + dx, y = cy + dy, z = cz + dz;
+                    if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+                    const auto k = static_cast<std::size_t>((z * ny + y) * nx + x);
+                    for (std::uint32_t m = count[k]; m < count[k + 1]; ++m) {
+                        const std::uint32_t j = members[m];
+                        if (j <= i) continue;
+                        const double cut = radius[i] + radius[j] + skin;
+                        if (norm2(position[j] - position[i]) < cut * cut) partners.push_back(j);
+                    }
+                }
+        std::sort(partners.begin(), partners.end());
+        for (std::uint32_t j : partners) pairs.emplace_back(static_cast<std::uint32_t>(i), j);
+    }
+    return pairs;
+}
+
+}  // namespace granpress::dem

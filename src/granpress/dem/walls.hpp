@@ -1,0 +1,62 @@
+#pragma once
+// The die (DESIGN 1.7): a concave cylindrical wall of radius Rd around the z axis, a fixed flat
+// lower punch and a flat upper punch that moves along z. Each wall can be switched off (free
+// collisions, tests). Walls are rigid; the contact geometry is computed here, the force law is
+// the shared one of contact/.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+#include "granpress/core/vec3.hpp"
+
+namespace granpress::dem {
+
+enum class Wall : std::uint8_t { die = 0, lower_punch = 1, upper_punch = 2 };
+inline constexpr int wall_count = 3;
+
+inline constexpr std::string_view wall_name(Wall w) {
+    switch (w) {
+    case Wall::die: return "die_wall";
+    case Wall::lower_punch: return "lower_punch";
+    case Wall::upper_punch: return "upper_punch";
+    }
+    return "?";
+}
+
+struct DieWalls {
+    std::array<bool, wall_count> enabled{true, true, true};
+    double die_radius = 0.0;      // Rd, m
+    double lower_z = 0.0;         // face of the lower punch, m
+    double upper_z = 0.0;         // face of the upper punch, m
+    double upper_velocity = 0.0;  // dz/dt of the upper punch, m/s (negative: compressing)
+
+    bool is_on(Wall w) const { return enabled[static_cast<int>(w)]; }
+    double area() const { return 3.14159265358979323846 * die_radius * die_radius; }  // punch face
+    double height() const { return upper_z - lower_z; }
+};
+
+// Geometry of one sphere against one wall: the overlap δ, the unit normal from the sphere
+// towards the wall and the wall's velocity at the contact.
+struct WallGeometry {
+    double overlap = 0.0;
+    Vec3 normal;
+    Vec3 wall_velocity;
+};
+
+inline WallGeometry wall_geometry(const DieWalls& walls, Wall w, const Vec3& x, double radius) {
+    switch (w) {
+    case Wall::die: {
+        const double r = std::hypot(x.x, x.y);
+        // On the axis every direction is as good; the overlap there is negative anyway.
+        const Vec3 n = r > 0.0 ? Vec3{x.x / r, x.y / r, 0.0} : Vec3{1.0, 0.0, 0.0};
+        return {r + radius - walls.die_radius, n, {}};
+    }
+    case Wall::lower_punch: return {walls.lower_z + radius - x.z, {0.0, 0.0, -1.0}, {}};
+    case Wall::upper_punch:
+        return {x.z + radius - walls.upper_z, {0.0, 0.0, 1.0}, {0.0, 0.0, walls.upper_velocity}};
+    }
+    return {};
+}
+
+}  // namespace granpress::dem
