@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", GRANPRESS_VERSION);
     cli::commands::add_contact(app);
     cli::commands::add_collide(app);
+    cli::commands::add_dem(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

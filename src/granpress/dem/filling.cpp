@@ -1,0 +1,106 @@
+#include "granpress/dem/filling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <functional>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "granpress/core/error.hpp"
+
+namespace granpress::dem {
+
+Particles insert_spheres(const Material& m, double die_radius, long count, double density, double insertion_fraction,
+                         std::mt19937_64& rng) {
+    std::vector<double> radii;
+    radii.reserve(static_cast<std::size_t>(count));
+    double volume = 0.0, r_max = 0.0;
+    for (long k = 0; k < count; ++k) {
+        const double r = 0.5 * m.size.sample_diameter(rng);
+        if (r >= die_radius) throw InputError(fmt::format("a granule of diameter {:.4g} m does not fit the die", 2 * r));
+        radii.push_back(r);
+        volume += (4.0 / 3.0) * std::numbers::pi * r * r * r;
+        r_max = std::max(r_max, r);
+    }
+    // Largest first: the big spheres find room while the column is still empty.
+    std::sort(radii.begin(), radii.end(), std::greater<>());
+    const double area = std::numbers::pi * die_radius * die_radius;
+    const double height = std::max(volume / (insertion_fraction * area), 4.0 * r_max);
+    // Random sequential insertion with a hash grid of cells 2 r_max wide.
+    const double cell = 2.0 * r_max;
+    auto key = [&](long a, long b, long c) { return (a * 73856093L) ^ (b * 19349663L) ^ (c * 83492791L); };
+    std::unordered_map<long, std::vector<std::uint32_t>> grid;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Particles p;
+    for (std::size_t k = 0; k < radii.size(); ++k) {
+        const double r = radii[k];
+        bool placed = false;
+        for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
+            // Uniform in the disc of radius Rd − r: r ∝ √u.
+            const double rho = (die_radius - r) * std::sqrt(unit(rng)), phi = 2.0 * std::numbers::pi * unit(rng);
+            const Vec3 x{rho * std::cos(phi), rho * std::sin(phi), r + (height - 2.0 * r) * unit(rng)};
+            const long cx = std::lround(std::floor(x.x / cell)), cy = std::lround(std::floor(x.y / cell)),
+                       cz = std::lround(std::floor(x.z / cell));
+            bool free = true;
+            for (long dz = -1; dz <= 1 && free; ++dz)
+                for (long dy = -1; dy <= 1 && free; ++dy)
+                    for (long dx = -1; dx <= 1 && free; ++dx) {
+                        auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
+                        if (it == grid.end()) continue;
+                        for (std::uint32_t j : it->second) {
+                            const double reach = r + p.radius[j];
+                            if (norm2(p.position[j] - x) < reach * reach) {
+                                free = false;
+                                break;
+                            }
+                        }
+                    }
+            if (!free) continue;
+            grid[key(cx, cy, cz)].push_back(static_cast<std::uint32_t>(p.size()));
+            p.add(x, r, density);
+            placed = true;
+        }
+        if (!placed)
+            throw NumericalError(fmt::format("filling: no free place for granule {} of {} after 10000 random tries; "
+                                             "lower [dem] fill_insertion_fraction", k + 1, count));
+    }
+    return p;
+}
+
+double kinetic_ratio(const Simulation& sim, double gravity) {
+    double scale = 0.0;
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) scale += p.mass[i] * gravity * 2.0 * p.radius[i];
+    return scale > 0.0 ? sim.kinetic_energy() / scale : 0.0;
+}
+
+FillResult settle(Simulation& sim, const FillSettings& fill, double gravity, const std::function<void(double)>& on_check) {
+    FillResult out;
+    double top = 0.0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        top = std::max(top, sim.particles().position[i].z + sim.particles().radius[i]);
+    out.column_height = top;
+    // Nothing can be settled before the highest sphere could have fallen to the floor.
+    const double fall_time = std::sqrt(2.0 * top / gravity);
+    const double t0 = sim.time();
+    const long check = 50;
+    for (;;) {
+        sim.step();
+        ++out.steps;
+        if (out.steps % check) continue;
+        const double elapsed = sim.time() - t0;
+        out.kinetic_ratio = kinetic_ratio(sim, gravity);
+        if (on_check) on_check(out.kinetic_ratio);
+        if (elapsed > fall_time && out.kinetic_ratio < fill.kinetic_ratio) break;
+        if (elapsed > fill.max_time)
+            throw NumericalError(fmt::format("filling did not settle within {:.3g} s (kinetic-energy ratio {:.3g}, "
+                                             "wanted < {:.3g}): raise [dem] fill_damping_ratio or fill_max_time",
+                                             fill.max_time, out.kinetic_ratio, fill.kinetic_ratio));
+    }
+    out.settle_time = sim.time() - t0;
+    return out;
+}
+
+}  // namespace granpress::dem
