@@ -71,6 +71,7 @@ DieRunResult run_die_compaction(const DieRunInput& in, const DieObservers& obs) 
     es.skin = rs.skin_ratio * 2.0 * r_min;
     es.normal_model = rs.normal_model;
     es.rebuild_every = rs.rebuild_every;
+    es.parallel_threshold = rs.parallel_threshold;
     out.time_step = es.time_step;
     DieWalls walls;
     walls.die_radius = die_radius;

@@ -28,6 +28,7 @@ struct RunSettings {
     std::vector<double> snapshot_densities;  // relative densities on loading for VTU/contact snapshots
     FillSettings fill;
     long rebuild_every = 0;  // > 0: also rebuild the neighbour list every n steps (tests)
+    long parallel_threshold = 2048;  // see EngineSettings
 };
 
 }  // namespace granpress::dem

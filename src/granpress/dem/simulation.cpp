@@ -48,7 +48,7 @@ void Simulation::evaluate_pairs() {
     const auto& radius = particles_.radius;
     const auto& mass = particles_.mass;
     long evaluations = 0;
-#pragma omp parallel for schedule(static) reduction(+ : evaluations)
+#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= settings_.parallel_threshold)
     for (long c = 0; c < n; ++c) {
         const std::uint32_t i = pairs_.first[c], j = pairs_.second[c];
         ContactHistory& history = pairs_.history[c];
@@ -112,7 +112,7 @@ void Simulation::sum_particle_forces() {
     long evaluations = 0;
     // Wall laws depend only on the particle's radius: make them once per particle and step
     // (cheap next to the pair loop, and free of shared state).
-#pragma omp parallel for schedule(static) reduction(+ : evaluations)
+#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= settings_.parallel_threshold)
     for (long i = 0; i < n; ++i) {
         Vec3 force = p.mass[i] * settings_.gravity;
         Vec3 torque{};
@@ -217,7 +217,7 @@ void Simulation::step() {
     auto& p = particles_;
     const auto n = static_cast<long>(p.size());
     double drift2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : drift2)
+#pragma omp parallel for schedule(static) reduction(max : drift2) if (n >= settings_.parallel_threshold)
     for (long i = 0; i < n; ++i) {
         p.velocity[i] += (half / p.mass[i]) * p.force[i];
         p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
@@ -235,7 +235,7 @@ void Simulation::step() {
         rebuild_neighbours();
     compute_forces();
     punch_work_ += 0.5 * (upper_force_before + wall_force(Wall::upper_punch)) * (-punch_step);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= settings_.parallel_threshold)
     for (long i = 0; i < n; ++i) {
         p.velocity[i] += (half / p.mass[i]) * p.force[i];
         p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];

@@ -23,6 +23,9 @@ struct EngineSettings {
     NormalModel normal_model = NormalModel::thornton_ning_capped;
     bool check_stability = true;    // stop when dt exceeds the per-particle bound (DESIGN 1.7)
     long rebuild_every = 0;         // > 0: rebuild the neighbour list every n steps as well (tests)
+    // Loops shorter than this run on one thread: a fork and barrier cost more than the work, and
+    // far more on a loaded machine. Results do not depend on it (bitwise).
+    long parallel_threshold = 2048;
 };
 
 // Contact quantities of one sphere against one wall, per particle.
