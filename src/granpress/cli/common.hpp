@@ -27,4 +27,6 @@ void add_contact(CLI::App& app);
 void add_curve(CLI::App& app);
 void add_fit(CLI::App& app);
 void add_screen(CLI::App& app);
+void add_collide(CLI::App& app);
+void add_dem(CLI::App& app);
 }  // namespace granpress::cli::commands

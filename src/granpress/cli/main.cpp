@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     cli::commands::add_curve(app);
     cli::commands::add_fit(app);
     cli::commands::add_screen(app);
+    cli::commands::add_collide(app);
+    cli::commands::add_dem(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -8,7 +8,7 @@ namespace {
 std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
-extern "C" void on_signal(int) { interrupted.store(true, std::memory_order_relaxed); }
+void on_signal(int) { interrupted.store(true, std::memory_order_relaxed); }
 }  // namespace
 
 void install_interrupt_handlers() {
