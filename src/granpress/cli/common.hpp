@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the subcommands: flags with units, cards, plots.
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -23,10 +24,21 @@ double representative_radius(const Material& m);
 }  // namespace granpress::cli
 
 namespace granpress::cli::commands {
+
+// A DEM die run into a directory (`granpress dem`); `granpress compare` runs it too.
+struct DemOptions {
+    std::string material, scenario, out_dir, packing, model;
+    int threads = 0;
+    std::optional<long> seed;
+    std::optional<double> density_scaling, time_step_factor;
+};
+void run_dem(const DemOptions& options);
+
 void add_contact(CLI::App& app);
 void add_curve(CLI::App& app);
 void add_fit(CLI::App& app);
 void add_screen(CLI::App& app);
+void add_compare(CLI::App& app);
 void add_collide(CLI::App& app);
 void add_dem(CLI::App& app);
 }  // namespace granpress::cli::commands

@@ -22,16 +22,8 @@
 #include "granpress/io/vtu.hpp"
 
 namespace granpress::cli::commands {
-namespace {
 
-struct DemOptions {
-    std::string material, scenario, out_dir, packing, model;
-    int threads = 0;
-    std::optional<long> seed;
-    std::optional<double> density_scaling, time_step_factor;
-};
-
-void run(const DemOptions& o) {
+void run_dem(const DemOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     const io::MaterialCard card = io::load_material_card(o.material);
     const io::ScenarioCard scenario = io::load_scenario_card(o.scenario);
@@ -122,8 +114,6 @@ void run(const DemOptions& o) {
     fmt::print("{} steps in {:.1f} s; wrote {}/summary.json\n", result.compaction_steps + result.fill.steps, total, dir);
 }
 
-}  // namespace
-
 void add_dem(CLI::App& app) {
     auto o = std::make_shared<DemOptions>();
     CLI::App* sub = app.add_subcommand("dem", "die compaction by the DEM engine: curve.csv, particles_NNNN.vtu + .pvd, "
@@ -138,7 +128,7 @@ void add_dem(CLI::App& app) {
     sub->add_option("--density-scaling", o->density_scaling, "overrides [dem] density_scaling")->check(CLI::Range(1.0, 1e12));
     sub->add_option("--time-step-factor", o->time_step_factor, "overrides [dem] time_step_factor")->check(CLI::Range(1e-6, 1.0));
     sub->add_option("--model", o->model, "overrides [dem] normal_model")->check(CLI::IsMember(normal_model_choices()));
-    sub->callback([o] { run(*o); });
+    sub->callback([o] { run_dem(*o); });
 }
 
 }  // namespace granpress::cli::commands

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     cli::commands::add_curve(app);
     cli::commands::add_fit(app);
     cli::commands::add_screen(app);
+    cli::commands::add_compare(app);
     cli::commands::add_collide(app);
     cli::commands::add_dem(app);
     try {
