@@ -9,7 +9,7 @@ namespace granpress::medium {
 
 CompactionProblem::CompactionProblem(const MediumModel& model, const DieColumn& die)
     : model_(model), die_(die), cohort_count_(static_cast<int>(model.cohorts.size())),
-      history_(model.cohorts.size()), mode_(model.cohorts.size(), TangentialMode::inactive) {
+      history_(model.cohorts.size()), mode_(model.cohorts.size(), TangentialMode::slip_forward) {
     frictional_ = false;
     for (const auto& p : model.pairs) frictional_ = frictional_ || p.law.tangential.friction > 0.0;
 }
@@ -18,10 +18,18 @@ namespace {
 inline bool unloading_form(Phase p) { return p == Phase::unload; }
 }  // namespace
 
+bool CompactionProblem::in_contact(std::size_t k, const CohortPoint& p) const {
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+    return p.overlap > contact::touching_overlap(pair.law.normal, history_[k]);
+}
+
 double CompactionProblem::tangential_force(std::size_t k, const CohortPoint& p, const double* y) const {
     const double mu = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)].law.tangential.friction;
+    // Out of contact T = 0. The mode of a cohort not yet touching is its onset mode, decided in
+    // closed form at the phase start: both branches give T → 0 at onset (Fn → 0, kt → 0), so first
+    // touch and contact loss are continuous and need no restart (DESIGN 1.6 onset breakpoints).
+    if (!in_contact(k, p)) return 0.0;
     switch (mode_[k]) {
-    case TangentialMode::inactive: return 0.0;
     case TangentialMode::stick: return unloading_form(phase_) ? p.tangential_stiffness * y[1 + k] : y[1 + k];
     case TangentialMode::slip_forward: return mu * p.normal.force;
     case TangentialMode::slip_backward: return -mu * p.normal.force;
@@ -119,7 +127,9 @@ void CompactionProblem::rhs(double stretch, const double* y, double* ydot) {
         const Cohort& c = model_.cohorts[k];
         const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
         // Stick: dT = −kt du (seed eq. 6, incremental, DESIGN 1.4); unloading in ξ = T/kt: dξ = −du.
-        ydot[1 + k] = unloading_form(phase_) ? -p.slip_rate : -p.tangential_stiffness * p.slip_rate;
+        // Continuous at first touch (kt = 0 there).
+        if (!in_contact(k, p)) ydot[1 + k] = 0.0;
+        else ydot[1 + k] = unloading_form(phase_) ? -p.slip_rate : -p.tangential_stiffness * p.slip_rate;
     }
 }
 
@@ -128,44 +138,52 @@ void CompactionProblem::roots(double stretch, const double* y, double* g) {
     if (!frictional_) return;
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         double* gk = g + 1 + 2 * k;
-        // Inactive and sliding cohorts share the directions (rising, any) and signs (g0 < 0, g1 > 0),
-        // so that onset and contact loss of a sliding contact need no restart of the integrator.
-        gk[0] = -1.0;
-        gk[1] = 1.0;
-        if (mode_[k] == TangentialMode::inactive) continue;
         const Cohort& c = model_.cohorts[k];
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
         const CohortPoint p = evaluate_cohort(pair, c, history_[k], stretch);
+        if (!in_contact(k, p)) {
+            // Out of contact: values on the safe side of each function's counted direction.
+            gk[0] = mode_[k] == TangentialMode::stick ? 1.0 : -1.0;
+            gk[1] = 1.0;
+            continue;
+        }
         const double mu = pair.law.tangential.friction;
         if (mode_[k] == TangentialMode::stick) {
             // Slip onset: |T| reaches μ Fn (in the ξ form: |ξ| reaches μ Fn/kt = μ (E*/4G*)(δ − δp)).
+            // Normalised by the limit: at first touch T and μFn both vanish as (δ − δp)^{3/2} while
+            // their ratio stays finite, so rounding near onset cannot fake a crossing.
             const double limit = unloading_form(phase_)
                                      ? mu * pair.limit_per_stiffness *
                                            (p.overlap - contact::touching_overlap(pair.law.normal, history_[k]))
                                      : mu * p.normal.force;
-            gk[0] = limit - y[1 + k];
-            gk[1] = limit + y[1 + k];
+            // Below a thousand absolute tolerances the integrated T is noise: no event from it.
+            const double ratio = y[1 + k] / std::max(limit, 1e3 * tangential_tolerance(k));
+            gk[0] = 1.0 - ratio;
+            gk[1] = 1.0 + ratio;
         } else {
             // Re-stick: the stick rate falls back inside the cone.
             gk[0] = restick_margin(k, p, mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0);
+            gk[1] = 1.0;
         }
     }
+}
+
+double CompactionProblem::tangential_tolerance(std::size_t k) const {
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+    // Tangential forces to 1e-9 of the force at 1e-3 relative overlap (the yield force scale of
+    // granules); in the ξ form (metres) the same force over the tangential stiffness there.
+    const double overlap = 1e-3 * pair.contact_distance;
+    const double force = pair.law.normal.hertz_coefficient * overlap * std::sqrt(overlap);
+    const double stiffness =
+        contact::tangential_stiffness(pair.law.tangential, std::sqrt(pair.law.normal.effective_radius * overlap));
+    return 1e-9 * (unloading_form(phase_) ? force / stiffness : force);
 }
 
 void CompactionProblem::absolute_tolerances(double* atol) const {
     // Work per volume: 1e-6 J/m³ is far below any pressure × strain of interest.
     atol[0] = 1e-6;
     if (!frictional_) return;
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
-        const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-        // Tangential forces to 1e-9 of the force at 1e-3 relative overlap (the yield force scale of
-        // granules); in the ξ form (metres) the same force over the tangential stiffness there.
-        const double overlap = 1e-3 * pair.contact_distance;
-        const double force = pair.law.normal.hertz_coefficient * overlap * std::sqrt(overlap);
-        const double stiffness = contact::tangential_stiffness(pair.law.tangential,
-                                                               std::sqrt(pair.law.normal.effective_radius * overlap));
-        atol[1 + k] = 1e-9 * (unloading_form(phase_) ? force / stiffness : force);
-    }
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) atol[1 + k] = tangential_tolerance(k);
 }
 
 void CompactionProblem::root_directions(int* directions) const {
@@ -174,7 +192,7 @@ void CompactionProblem::root_directions(int* directions) const {
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         int* d = directions + 1 + 2 * k;
         if (mode_[k] == TangentialMode::stick) d[0] = d[1] = -1;  // |T| reaching μFn from inside
-        else d[0] = 1, d[1] = 0;  // re-stick margin becoming positive (inactive: constant −1, never)
+        else d[0] = 1, d[1] = 0;  // re-stick margin becoming positive
     }
 }
 
@@ -194,7 +212,6 @@ void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
         if (phase == Phase::reload &&
             contact::history_expired(pair.law.normal, history_[k], p.overlap, pair.law.history_gap)) {
             history_[k] = contact::NormalHistory{};
-            mode_[k] = TangentialMode::inactive;
             if (frictional_) y[1 + k] = 0.0;
         }
     }
@@ -202,6 +219,21 @@ void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
     phase_ = phase;
     direction_ = phase == Phase::unload ? 1.0 : -1.0;
     update_modes(stretch, y);
+    if (!frictional_) return;
+    // Onset modes of the cohorts not touching yet, at their closed-form first-touch stretch.
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
+        const Cohort& c = model_.cohorts[k];
+        const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
+        if (in_contact(k, evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11))) continue;
+        y[1 + k] = 0.0;
+        mode_[k] = TangentialMode::slip_forward;  // never touches in this phase: T stays 0 whatever the mode
+        if (direction_ > 0.0) continue;           // unloading opens contacts, it never closes one
+        const double onset = stretch_at_overlap(pair.contact_distance, c.initial_distance, c.orientation_cosine,
+                                                contact::touching_overlap(pair.law.normal, history_[k]));
+        if (!std::isfinite(onset)) continue;
+        const CohortPoint p = evaluate_cohort(pair, c, history_[k], onset - 1e-11);
+        if (restick_margin(k, p, 1.0) > 0.0) mode_[k] = TangentialMode::stick;
+    }
 }
 
 std::vector<double> CompactionProblem::breakpoints(double stretch, double limit) const {
@@ -218,13 +250,11 @@ std::vector<double> CompactionProblem::breakpoints(double stretch, double limit)
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
         const contact::NormalLaw& law = pair.law.normal;
         const contact::NormalHistory& h = history_[k];
-        consider(pair, c, contact::touching_overlap(law, h));  // onset / re-contact / contact loss
-        if (direction_ < 0.0) {
-            if (h.max_overlap > 0.0) consider(pair, c, h.max_overlap);  // rejoins the plastic line
-            if (h.max_overlap < law.yield_overlap && std::isfinite(law.yield_overlap)) consider(pair, c, law.yield_overlap);
-            if (h.max_overlap < law.max_plastic_overlap && std::isfinite(law.max_plastic_overlap))
-                consider(pair, c, law.max_plastic_overlap);  // the cap: kn jumps, sliders may re-stick
-        }
+        // Onset, contact loss, yield and rejoining the plastic line keep the right-hand side and
+        // the event functions continuous (see tangential_force): no stop needed. At the cap kn jumps
+        // by √(δe/δy), so a sliding cohort may re-stick there without load reversal: stop exactly.
+        if (direction_ < 0.0 && h.max_overlap < law.max_plastic_overlap && std::isfinite(law.max_plastic_overlap))
+            consider(pair, c, law.max_plastic_overlap);
     }
     if (direction_ < 0.0) std::sort(out.begin(), out.end(), std::greater<>());
     else std::sort(out.begin(), out.end());
@@ -235,26 +265,19 @@ std::vector<double> CompactionProblem::breakpoints(double stretch, double limit)
 
 bool CompactionProblem::update_modes(double stretch, double* y) {
     bool changed = false;
-    // Decide just past the point, in the direction of motion: onsets and the cap are exactly here.
+    // Decide just past the point, in the direction of motion: the cap is exactly here.
     const double probe = stretch + direction_ * 1e-11;
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
         const CohortPoint p = evaluate_cohort(pair, c, history_[k], probe);
-        const bool in_contact = p.overlap > contact::touching_overlap(pair.law.normal, history_[k]);
+        if (!frictional_) {
+            mode_[k] = TangentialMode::slip_forward;  // μ = 0: T = μ Fn = 0
+            continue;
+        }
+        if (!in_contact(k, p)) continue;  // onset modes are set by begin_phase
         TangentialMode next = mode_[k];
-        if (!in_contact) {
-            next = TangentialMode::inactive;
-        } else if (!frictional_) {
-            next = TangentialMode::slip_forward;  // μ = 0: T = μ Fn = 0
-        } else if (mode_[k] == TangentialMode::inactive) {
-            // Onset with T = 0: stick if the stick rate stays inside the cone, else slide at once.
-            const double sign = direction_ < 0.0 ? 1.0 : -1.0;
-            next = restick_margin(k, p, sign) > 0.0 ? TangentialMode::stick
-                                                     : (sign > 0.0 ? TangentialMode::slip_forward
-                                                                   : TangentialMode::slip_backward);
-            y[1 + k] = 0.0;
-        } else if (mode_[k] != TangentialMode::stick) {
+        if (mode_[k] != TangentialMode::stick) {
             const double sign = mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0;
             if (restick_margin(k, p, sign) > 0.0) {
                 const CohortPoint here = evaluate_cohort(pair, c, history_[k], stretch);
@@ -263,9 +286,7 @@ bool CompactionProblem::update_modes(double stretch, double* y) {
                 y[1 + k] = unloading_form(phase_) ? (here.tangential_stiffness > 0.0 ? t / here.tangential_stiffness : 0.0) : t;
             }
         }
-        if (next == TangentialMode::inactive && frictional_) y[1 + k] = 0.0;
-        // Only a switch into or out of sticking changes the right-hand side or the event directions.
-        if (next != mode_[k] && (next == TangentialMode::stick || mode_[k] == TangentialMode::stick)) changed = true;
+        if (next != mode_[k]) changed = true;
         mode_[k] = next;
     }
     return changed;
@@ -284,7 +305,7 @@ void CompactionProblem::apply_events(const int* flags, double stretch, double* y
             const CohortPoint ahead = evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11);
             if (restick_margin(k, ahead, sign) <= 0.0)
                 mode_[k] = onset_forward ? TangentialMode::slip_forward : TangentialMode::slip_backward;
-        } else if (mode_[k] != TangentialMode::inactive && onset_forward) {
+        } else if (onset_forward) {
             const Cohort& c = model_.cohorts[k];
             const CohortPoint here = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
             const double t = tangential_force(k, here, y);

@@ -17,7 +17,8 @@
 
 namespace granpress::medium {
 
-enum class TangentialMode : std::uint8_t { inactive, stick, slip_forward, slip_backward };
+// The tangential mode a cohort has while in contact (out of contact T = 0 whatever the mode).
+enum class TangentialMode : std::uint8_t { stick, slip_forward, slip_backward };
 
 class CompactionProblem final : public OdeSystem {
 public:
@@ -36,8 +37,9 @@ public:
     void begin_phase(Phase phase, double stretch, double* y);
     // The stop event: upper-punch pressure reaches this value (0: none).
     void set_stop_pressure(double pressure) { stop_pressure_ = pressure; }
-    // Closed-form stretches in the phase's direction up to `limit` where a cohort touches, loses
-    // contact, reaches the cap or rejoins its plastic line: sorted in the direction of motion.
+    // Closed-form stretches in the phase's direction up to `limit` where a cohort reaches the cap
+    // (the one discontinuity of kn while loading), sorted in the direction of motion. Onset,
+    // contact loss and yield stretches are closed form too but need no stop (continuous there).
     std::vector<double> breakpoints(double stretch, double limit) const;
     // Re-decides modes just past `stretch` (after a breakpoint or event); returns true if any changed.
     bool update_modes(double stretch, double* y);
@@ -57,6 +59,8 @@ public:
 
 private:
     double tangential_force(std::size_t k, const CohortPoint& p, const double* y) const;
+    bool in_contact(std::size_t k, const CohortPoint& p) const;
+    double tangential_tolerance(std::size_t k) const;
     double restick_margin(std::size_t k, const CohortPoint& p, double sign) const;
     BedStress bed(double stretch, const double* y, double& sliding) const;
 

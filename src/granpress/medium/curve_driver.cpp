@@ -71,11 +71,16 @@ PhaseEnd integrate_phase(CompactionProblem& problem, Integrator& integrator, Cur
             if (!r.root) break;
             integrator.root_flags(flags.data());
             ++curve.stats.events;
-            events_here = r.stretch == here ? events_here + 1 : 0;
+            // Events piling up at (almost) one stretch: the modes do not settle.
+            events_here = std::abs(r.stretch - here) < 1e-9 ? events_here + 1 : 0;
             here = r.stretch;
-            if (events_here > 4 * problem.size() + 16)
-                throw NumericalError(fmt::format("event chattering at stretch {:.12g}: the stick/slip modes do not "
-                                                 "settle (phase {})", here, phase_name(phase)));
+            if (events_here > 4 * problem.size() + 16) {
+                std::string which;
+                for (std::size_t i = 0; i < flags.size(); ++i)
+                    if (flags[i]) which += fmt::format(" {}", i == 0 ? std::string("stop") : fmt::format("cohort {} g{}", (i - 1) / 2, (i - 1) % 2));
+                throw NumericalError(fmt::format("event chattering at stretch {:.15g}: the stick/slip modes do not "
+                                                 "settle (phase {}; events:{})", here, phase_name(phase), which));
+            }
             if (flags[0]) {  // the stop condition: target pressure, or the unloading threshold
                 curve.points.push_back(problem.point(r.stretch, y.data()));
                 return {r.stretch, true};
