@@ -9,7 +9,7 @@ namespace granpress::medium {
 
 CompactionProblem::CompactionProblem(const MediumModel& model, const DieColumn& die)
     : model_(model), die_(die), cohort_count_(static_cast<int>(model.cohorts.size())),
-      history_(model.cohorts.size()), mode_(model.cohorts.size(), TangentialMode::slip_forward) {
+      history_(model.cohorts.size()), noise_floor_(model.cohorts.size(), 0.0), mode_(model.cohorts.size(), TangentialMode::slip_forward) {
     frictional_ = false;
     for (const auto& p : model.pairs) frictional_ = frictional_ || p.law.tangential.friction > 0.0;
 }
@@ -52,22 +52,58 @@ double CompactionProblem::restick_margin(std::size_t k, const CohortPoint& p, do
     return mu * ratio * overlap_forward + sign * slip_forward;
 }
 
-BedStress CompactionProblem::bed(double stretch, const double* y, double& sliding) const {
+BedStress CompactionProblem::bed(double stretch, const double* y, double& sliding, double* ydot, double* g) const {
+    // One sweep over the cohorts serves the stress, the right-hand side and the event functions:
+    // each cohort's contact law is evaluated once per call.
     BedStress b;
     double active = 0.0;
     sliding = 0.0;
     const double min_stretch = std::min(min_stretch_, stretch);
+    const bool xi = unloading_form(phase_);
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
-        if (!ever_touched(c, min_stretch)) continue;
+        const bool touched = ever_touched(c, min_stretch);
+        if (!touched && !(frictional_ && (ydot || g))) continue;
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
         const CohortPoint p = evaluate_cohort(pair, c, history_[k], stretch);
-        const double t = frictional_ ? tangential_force(k, p, y) : 0.0;
-        add_cohort(b, c, p, t);
-        if (p.normal.force > 0.0) {
-            active += c.weight;
-            if (frictional_ && (mode_[k] == TangentialMode::slip_forward || mode_[k] == TangentialMode::slip_backward))
-                sliding += c.weight;
+        const bool contact = in_contact(k, p);
+        if (touched) {
+            const double t = frictional_ ? tangential_force(k, p, y) : 0.0;
+            add_cohort(b, c, p, t);
+            if (p.normal.force > 0.0) {
+                active += c.weight;
+                if (frictional_ && mode_[k] != TangentialMode::stick) sliding += c.weight;
+            }
+        }
+        if (!frictional_) continue;
+        if (ydot) {
+            // Stick: dT = −kt du (seed eq. 6, incremental, DESIGN 1.4); unloading in ξ = T/kt: dξ = −du.
+            // Continuous at first touch (kt = 0 there).
+            ydot[1 + k] = mode_[k] != TangentialMode::stick || !contact ? 0.0
+                          : xi                                         ? -p.slip_rate
+                                                                       : -p.tangential_stiffness * p.slip_rate;
+        }
+        if (!g) continue;
+        double* gk = g + 1 + 2 * k;
+        if (!contact) {
+            // Out of contact: values on the safe side of each function's counted direction.
+            gk[0] = mode_[k] == TangentialMode::stick ? 1.0 : -1.0;
+            gk[1] = 1.0;
+        } else if (mode_[k] == TangentialMode::stick) {
+            // Slip onset: |T| reaches μ Fn (in the ξ form: |ξ| reaches μ Fn/kt = μ (E*/4G*)(δ − δp)).
+            // Normalised by the limit: at first touch T and μFn both vanish as (δ − δp)^{3/2} while
+            // their ratio stays finite; below a thousand absolute tolerances T is noise: no event.
+            const double mu = pair.law.tangential.friction;
+            const double limit = xi ? mu * pair.limit_per_stiffness *
+                                          (p.overlap - contact::touching_overlap(pair.law.normal, history_[k]))
+                                    : mu * p.normal.force;
+            const double ratio = y[1 + k] / std::max(limit, noise_floor_[k]);
+            gk[0] = 1.0 - ratio;
+            gk[1] = 1.0 + ratio;
+        } else {
+            // Re-stick: the stick rate falls back inside the cone.
+            gk[0] = restick_margin(k, p, mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0);
+            gk[1] = 1.0;
         }
     }
     finish_bed(b, model_, model_.settings.initial_density / stretch);
@@ -115,57 +151,17 @@ CurvePoint CompactionProblem::point(double stretch, const double* y) const {
 
 void CompactionProblem::rhs(double stretch, const double* y, double* ydot) {
     double sliding = 0.0;
-    const BedStress b = bed(stretch, y, sliding);
+    const BedStress b = bed(stretch, y, sliding, ydot, nullptr);
     // Work of the upper punch per initial bed volume: dw = −P_upper dλ.
     ydot[0] = -punch_pressures(die_, stretch, b.axial, b.radial, direction_ < 0.0).upper;
-    if (!frictional_) return;
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
-        if (mode_[k] != TangentialMode::stick) {
-            ydot[1 + k] = 0.0;
-            continue;
-        }
-        const Cohort& c = model_.cohorts[k];
-        const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
-        // Stick: dT = −kt du (seed eq. 6, incremental, DESIGN 1.4); unloading in ξ = T/kt: dξ = −du.
-        // Continuous at first touch (kt = 0 there).
-        if (!in_contact(k, p)) ydot[1 + k] = 0.0;
-        else ydot[1 + k] = unloading_form(phase_) ? -p.slip_rate : -p.tangential_stiffness * p.slip_rate;
-    }
 }
 
 void CompactionProblem::roots(double stretch, const double* y, double* g) {
-    g[0] = stop_pressure_ > 0.0 ? upper_pressure(stretch, y) - stop_pressure_ : 1.0;
-    if (!frictional_) return;
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
-        double* gk = g + 1 + 2 * k;
-        const Cohort& c = model_.cohorts[k];
-        const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-        const CohortPoint p = evaluate_cohort(pair, c, history_[k], stretch);
-        if (!in_contact(k, p)) {
-            // Out of contact: values on the safe side of each function's counted direction.
-            gk[0] = mode_[k] == TangentialMode::stick ? 1.0 : -1.0;
-            gk[1] = 1.0;
-            continue;
-        }
-        const double mu = pair.law.tangential.friction;
-        if (mode_[k] == TangentialMode::stick) {
-            // Slip onset: |T| reaches μ Fn (in the ξ form: |ξ| reaches μ Fn/kt = μ (E*/4G*)(δ − δp)).
-            // Normalised by the limit: at first touch T and μFn both vanish as (δ − δp)^{3/2} while
-            // their ratio stays finite, so rounding near onset cannot fake a crossing.
-            const double limit = unloading_form(phase_)
-                                     ? mu * pair.limit_per_stiffness *
-                                           (p.overlap - contact::touching_overlap(pair.law.normal, history_[k]))
-                                     : mu * p.normal.force;
-            // Below a thousand absolute tolerances the integrated T is noise: no event from it.
-            const double ratio = y[1 + k] / std::max(limit, 1e3 * tangential_tolerance(k));
-            gk[0] = 1.0 - ratio;
-            gk[1] = 1.0 + ratio;
-        } else {
-            // Re-stick: the stick rate falls back inside the cone.
-            gk[0] = restick_margin(k, p, mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0);
-            gk[1] = 1.0;
-        }
-    }
+    double sliding = 0.0;
+    const BedStress b = bed(stretch, y, sliding, nullptr, g);
+    g[0] = stop_pressure_ > 0.0
+               ? punch_pressures(die_, stretch, b.axial, b.radial, direction_ < 0.0).upper - stop_pressure_
+               : 1.0;
 }
 
 double CompactionProblem::tangential_tolerance(std::size_t k) const {
@@ -218,6 +214,7 @@ void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
     min_stretch_ = std::min(min_stretch_, stretch);
     phase_ = phase;
     direction_ = phase == Phase::unload ? 1.0 : -1.0;
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) noise_floor_[k] = 1e3 * tangential_tolerance(k);
     update_modes(stretch, y);
     if (!frictional_) return;
     // Onset modes of the cohorts not touching yet, at their closed-form first-touch stretch.

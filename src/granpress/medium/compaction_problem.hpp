@@ -62,7 +62,7 @@ private:
     bool in_contact(std::size_t k, const CohortPoint& p) const;
     double tangential_tolerance(std::size_t k) const;
     double restick_margin(std::size_t k, const CohortPoint& p, double sign) const;
-    BedStress bed(double stretch, const double* y, double& sliding) const;
+    BedStress bed(double stretch, const double* y, double& sliding, double* ydot = nullptr, double* g = nullptr) const;
 
     const MediumModel& model_;
     DieColumn die_;
@@ -73,6 +73,7 @@ private:
     double min_stretch_ = 1.0;    // smallest λ reached before this phase
     double stop_pressure_ = 0.0;
     std::vector<contact::NormalHistory> history_;  // at the phase start
+    std::vector<double> noise_floor_;              // per cohort: forces below it are integration noise
     std::vector<TangentialMode> mode_;
 };
 
