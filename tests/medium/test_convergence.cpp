@@ -1,0 +1,78 @@
+// Node counts proven by doubling (DESIGN 1.6 quadrature): the integrand has kinks in c at every
+// cohort's yield and cap, so plain Gauss–Legendre converges at about first order; the default
+// resolution must change the pressure by < 0.5 % when both node counts double (issue 3).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "granpress/medium/curve.hpp"
+#include "medium_test_material.hpp"
+
+using namespace granpress;
+using namespace granpress::medium;
+using namespace granpress::medium::testing;
+
+namespace {
+
+// Largest relative change of the axial pressure along loading (points above 1 % of the peak; the
+// output grids are identical because the target is a density) and of the unloading end.
+double doubling_change(const Material& m, MediumSettings s, IntegratorKind kind, double& recovery_change) {
+    CurveRequest r;
+    r.target_density = 0.98;
+    r.unload = true;
+    r.points = 200;
+    const Curve a = run_curve(build_medium_model(m, s), r, kind);
+    s.orientation_nodes *= 2;
+    s.gap_nodes *= 2;
+    const Curve b = run_curve(build_medium_model(m, s), r, kind);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < std::min(a.points.size(), b.points.size()); ++k) {
+        const CurvePoint &p = a.points[k], &q = b.points[k];
+        if (p.phase != Phase::load || q.axial_pressure < 0.01 * b.peak_pressure) continue;
+        REQUIRE(p.stretch == q.stretch);
+        worst = std::max(worst, std::abs(p.axial_pressure / q.axial_pressure - 1.0));
+    }
+    recovery_change = std::abs(a.unload_end_stretch - b.unload_end_stretch) / (b.unload_end_stretch - b.peak_stretch);
+    return worst;
+}
+
+Material sieve_fraction(double friction) {
+    Material m = test_material(friction);
+    m.size.shape = SizeShape::uniform_by_volume;
+    m.size.min_diameter = 200e-6;
+    m.size.max_diameter = 710e-6;
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("node doubling changes the pressure by < 0.5 % at the default resolution (3 size classes)",
+          "[medium][convergence]") {
+    MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
+    s.size_classes = 3;  // the scenario cards' resolution: 32 orientation × 16 gap nodes
+    REQUIRE(s.orientation_nodes == 32);
+    REQUIRE(s.gap_nodes == 16);
+    double recovery = 0.0;
+    CHECK(doubling_change(sieve_fraction(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
+    CHECK(recovery < 5e-3);
+}
+
+TEST_CASE("monodisperse beds need 48 orientation nodes for < 0.5 % (the cap kink is sharper)",
+          "[medium][convergence]") {
+    MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
+    double recovery = 0.0;
+    // 32 → 64 changes it by about 0.55–0.6 % (measured): not enough, so monodisperse runs use 48.
+    CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) > 5e-3);
+    s.orientation_nodes = 48;
+    s.gap_nodes = 24;
+    CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
+    CHECK(recovery < 5e-3);
+}
+
+TEST_CASE("node doubling with friction (CVODE), 3 size classes", "[medium][convergence][slow]") {
+    MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 0.0);
+    s.size_classes = 3;
+    double recovery = 0.0;
+    CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::cvode, recovery) < 5e-3);
+    CHECK(recovery < 5e-3);
+}
