@@ -106,8 +106,25 @@ void run(const CurveOptions& o) {
                             {"wall_friction", request.die.wall_friction},
                             {"note", "Janssen slice column; the medium state is the column mean (DESIGN 1.6)"}};
         }
-        const auto start = std::chrono::steady_clock::now();
-        curves.push_back(medium::run_curve(model, request, kind));
+        auto start = std::chrono::steady_clock::now();
+        std::string fallback;
+        try {
+            curves.push_back(medium::run_curve(model, request, kind));
+        } catch (const InputError& e) {
+            // --model both: the original (uncapped) law often cannot reach the capped model's
+            // pressure at all; compare it at the capped curve's peak density instead.
+            if (curves.empty() || !request.target_pressure) throw;
+            medium::CurveRequest by_density = request;
+            by_density.target_pressure.reset();
+            double peak_density = 0.0;
+            for (const auto& p : curves.front().points) peak_density = std::max(peak_density, p.relative_density);
+            by_density.target_density = peak_density;
+            fallback = fmt::format("{} ({}); loaded to the capped model's peak density {:.4f} instead", e.what(), name,
+                                   peak_density);
+            start = std::chrono::steady_clock::now();
+            curves.push_back(medium::run_curve(model, by_density, kind));
+        }
+        if (!fallback.empty()) curves.back().warnings.push_back(fallback);
         solve_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         cohorts.push_back(model.cohorts.size());
     }

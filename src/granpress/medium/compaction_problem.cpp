@@ -205,7 +205,10 @@ void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
         }
         history_[k] = p.normal.history;  // exact: δ is monotone in λ within each phase
         // A separated contact forgets its history beyond g_hist (DESIGN 1.2): checked at reload.
-        if (phase == Phase::reload &&
+        // Only once the centres are beyond first touch (δ < 0) as well: forgetting the plastic
+        // flattening of a pair whose undeformed spheres still overlap would give it a spurious
+        // virgin Hertz force of that overlap on reloading (a jump of several MPa in the curve).
+        if (phase == Phase::reload && p.overlap < 0.0 &&
             contact::history_expired(pair.law.normal, history_[k], p.overlap, pair.law.history_gap)) {
             history_[k] = contact::NormalHistory{};
             if (frictional_) y[1 + k] = 0.0;

@@ -124,7 +124,13 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
     const double density_limit = request.target_density ? model.settings.initial_density / *request.target_density : floor;
 
     // Output grid ends from the frictionless closed form (friction only makes the bed stiffer).
-    const double peak_guess = loading_end_stretch(model, request, request.die, 1.0, 1.0);
+    // (If the frictionless bed cannot reach the target, friction may: let the integrator decide.)
+    double peak_guess = density_limit;
+    try {
+        peak_guess = loading_end_stretch(model, request, request.die, 1.0, 1.0);
+    } catch (const InputError&) {
+        if (request.target_density) throw;
+    }
     const PhaseEnd load = integrate_phase(problem, *integrator, curve, y, flags, Phase::load, 1.0, density_limit,
                                           peak_guess, request.target_pressure.value_or(0.0), request.points);
     if (!load.stopped && !request.target_density)
