@@ -1,5 +1,6 @@
 // granpress curve: the effective-medium compression curve of a die-compacted bed (issue 3,
 // DESIGN 1.6). Cards first, flags override them; CSV, JSON summary and plot on request.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -31,6 +32,13 @@ struct CurveOptions {
 medium::MediumSettings settings_from(const CurveOptions& o, const std::optional<io::ScenarioCard>& scenario) {
     medium::MediumSettings s;
     if (scenario && scenario->medium) io::read_medium_card(*scenario->medium, s);
+    // A monodisperse bed has one sharp cap kink in cos θ0 instead of one per size pair: 32 nodes
+    // change the pressure by ~0.55 % on doubling, 48 by ~0.3 % (tests/medium/test_convergence.cpp).
+    const bool card_nodes = scenario && scenario->medium && scenario->medium->has("orientation_nodes");
+    if (!o.radius.empty() && !o.orientation_nodes && !card_nodes) {
+        s.orientation_nodes = std::max(s.orientation_nodes, 48);
+        s.gap_nodes = std::max(s.gap_nodes, 24);
+    }
     if (!o.closure.empty())
         s.closure.kind = o.closure == "linear" ? medium::ClosureKind::linear : medium::ClosureKind::neighbour_shell;
     if (o.initial_density) s.initial_density = *o.initial_density;
