@@ -59,7 +59,6 @@ BedStress CompactionProblem::bed(double stretch, const double* y, double& slidin
     double active = 0.0;
     sliding = 0.0;
     const double min_stretch = std::min(min_stretch_, stretch);
-    const bool xi = unloading_form(phase_);
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         const bool touched = ever_touched(c, min_stretch);
@@ -76,39 +75,62 @@ BedStress CompactionProblem::bed(double stretch, const double* y, double& slidin
             }
         }
         if (!frictional_) continue;
-        if (ydot) {
-            // Stick: dT = −kt du (seed eq. 6, incremental, DESIGN 1.4); unloading in ξ = T/kt: dξ = −du.
-            // Continuous at first touch (kt = 0 there).
-            ydot[1 + k] = mode_[k] != TangentialMode::stick || !contact ? 0.0
-                          : xi                                         ? -p.slip_rate
-                                                                       : -p.tangential_stiffness * p.slip_rate;
-        }
-        if (!g) continue;
-        double* gk = g + 1 + 2 * k;
-        if (!contact) {
-            // Out of contact: values on the safe side of each function's counted direction.
-            gk[0] = mode_[k] == TangentialMode::stick ? 1.0 : -1.0;
-            gk[1] = 1.0;
-        } else if (mode_[k] == TangentialMode::stick) {
-            // Slip onset: |T| reaches μ Fn (in the ξ form: |ξ| reaches μ Fn/kt = μ (E*/4G*)(δ − δp)).
-            // Normalised by the limit: at first touch T and μFn both vanish as (δ − δp)^{3/2} while
-            // their ratio stays finite; below a thousand absolute tolerances T is noise: no event.
-            const double mu = pair.law.tangential.friction;
-            const double limit = xi ? mu * pair.limit_per_stiffness *
-                                          (p.overlap - contact::touching_overlap(pair.law.normal, history_[k]))
-                                    : mu * p.normal.force;
-            const double ratio = y[1 + k] / std::max(limit, noise_floor_[k]);
-            gk[0] = 1.0 - ratio;
-            gk[1] = 1.0 + ratio;
-        } else {
-            // Re-stick: the stick rate falls back inside the cone.
-            gk[0] = restick_margin(k, p, mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0);
-            gk[1] = 1.0;
-        }
+        cohort_terms(k, p, contact, y, ydot ? ydot + 1 + k : nullptr, g ? g + 1 + 2 * k : nullptr);
     }
     finish_bed(b, model_, model_.settings.initial_density / stretch);
     sliding = active > 0.0 ? sliding / active : 0.0;
     return b;
+}
+
+void CompactionProblem::cohort_terms(std::size_t k, const CohortPoint& p, bool contact, const double* y, double* rate,
+                                     double* gk) const {
+    const bool xi = unloading_form(phase_);
+    if (rate) {
+        // Stick: dT = −kt du (seed eq. 6, incremental, DESIGN 1.4); unloading in ξ = T/kt: dξ = −du.
+        // Continuous at first touch (kt = 0 there).
+        *rate = mode_[k] != TangentialMode::stick || !contact ? 0.0
+                : xi                                         ? -p.slip_rate
+                                                             : -p.tangential_stiffness * p.slip_rate;
+    }
+    if (!gk) return;
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+    if (!contact) {
+        // Out of contact: values on the safe side of each function's counted direction.
+        gk[0] = mode_[k] == TangentialMode::stick ? 1.0 : -1.0;
+        gk[1] = 1.0;
+    } else if (mode_[k] == TangentialMode::stick) {
+        // Slip onset: |T| reaches μ Fn (in the ξ form: |ξ| reaches μ Fn/kt = μ (E*/4G*)(δ − δp)).
+        // Normalised by the limit: at first touch T and μFn both vanish as (δ − δp)^{3/2} while
+        // their ratio stays finite; below a thousand absolute tolerances T is noise: no event.
+        const double mu = pair.law.tangential.friction;
+        const double limit = xi ? mu * pair.limit_per_stiffness *
+                                      (p.overlap - contact::touching_overlap(pair.law.normal, history_[k]))
+                                : mu * p.normal.force;
+        const double ratio = y[1 + k] / std::max(limit, noise_floor_[k]);
+        gk[0] = 1.0 - ratio;
+        gk[1] = 1.0 + ratio;
+    } else {
+        // Re-stick: the stick rate falls back inside the cone.
+        gk[0] = restick_margin(k, p, mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0);
+        gk[1] = 1.0;
+    }
+}
+
+void CompactionProblem::cohort_rhs(std::size_t k, double stretch, const double* y, double* rate) const {
+    const Cohort& c = model_.cohorts[k];
+    const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
+    cohort_terms(k, p, in_contact(k, p), y, rate, nullptr);
+}
+
+void CompactionProblem::cohort_roots(std::size_t k, double stretch, const double* y, double* g2) const {
+    const Cohort& c = model_.cohorts[k];
+    const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
+    cohort_terms(k, p, in_contact(k, p), y, nullptr, g2);
+}
+
+void CompactionProblem::cohort_directions(std::size_t k, int* d) const {
+    if (mode_[k] == TangentialMode::stick) d[0] = d[1] = -1;  // |T| reaching μFn from inside
+    else d[0] = 1, d[1] = 0;                                  // re-stick margin becoming positive
 }
 
 void CompactionProblem::tangential_forces(double stretch, const double* y, double* out) const {
@@ -185,11 +207,7 @@ void CompactionProblem::absolute_tolerances(double* atol) const {
 void CompactionProblem::root_directions(int* directions) const {
     directions[0] = direction_ < 0.0 ? 1 : -1;  // loading: pressure rises to the target; unloading: falls
     if (!frictional_) return;
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
-        int* d = directions + 1 + 2 * k;
-        if (mode_[k] == TangentialMode::stick) d[0] = d[1] = -1;  // |T| reaching μFn from inside
-        else d[0] = 1, d[1] = 0;  // re-stick margin becoming positive
-    }
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) cohort_directions(k, directions + 1 + 2 * k);
 }
 
 void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
@@ -236,26 +254,25 @@ void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
     }
 }
 
+void CompactionProblem::cohort_breakpoints(std::size_t k, double stretch, double limit, std::vector<double>& out) const {
+    if (!frictional_) return;
+    const Cohort& c = model_.cohorts[k];
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
+    const contact::NormalLaw& law = pair.law.normal;
+    // Onset, contact loss, yield and rejoining the plastic line keep the right-hand side and the
+    // event functions continuous (see tangential_force): no stop needed. At the cap kn jumps by
+    // √(δe/δy), so a sliding cohort may re-stick there without load reversal: stop exactly.
+    if (!(direction_ < 0.0 && history_[k].max_overlap < law.max_plastic_overlap && std::isfinite(law.max_plastic_overlap)))
+        return;
+    const double l = stretch_at_overlap(pair.contact_distance, c.initial_distance, c.orientation_cosine,
+                                        law.max_plastic_overlap);
+    if (std::isfinite(l) && l < stretch && l > limit) out.push_back(l);
+}
+
 std::vector<double> CompactionProblem::breakpoints(double stretch, double limit) const {
     std::vector<double> out;
     // Frictionless, the right-hand side (the punch work) is continuous: no modes, no breakpoints.
-    if (!frictional_) return out;
-    auto consider = [&](const PairType& pair, const Cohort& c, double overlap) {
-        const double l = stretch_at_overlap(pair.contact_distance, c.initial_distance, c.orientation_cosine, overlap);
-        if (!std::isfinite(l)) return;
-        if (direction_ < 0.0 ? (l < stretch && l > limit) : (l > stretch && l < limit)) out.push_back(l);
-    };
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
-        const Cohort& c = model_.cohorts[k];
-        const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-        const contact::NormalLaw& law = pair.law.normal;
-        const contact::NormalHistory& h = history_[k];
-        // Onset, contact loss, yield and rejoining the plastic line keep the right-hand side and
-        // the event functions continuous (see tangential_force): no stop needed. At the cap kn jumps
-        // by √(δe/δy), so a sliding cohort may re-stick there without load reversal: stop exactly.
-        if (direction_ < 0.0 && h.max_overlap < law.max_plastic_overlap && std::isfinite(law.max_plastic_overlap))
-            consider(pair, c, law.max_plastic_overlap);
-    }
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) cohort_breakpoints(k, stretch, limit, out);
     if (direction_ < 0.0) std::sort(out.begin(), out.end(), std::greater<>());
     else std::sort(out.begin(), out.end());
     // Breakpoints closer than this are one (a whole orientation row of births shares its λb).
@@ -263,56 +280,51 @@ std::vector<double> CompactionProblem::breakpoints(double stretch, double limit)
     return out;
 }
 
+bool CompactionProblem::update_mode(std::size_t k, double stretch, double* y) {
+    // Decide just past the point, in the direction of motion: the cap is exactly here.
+    const Cohort& c = model_.cohorts[k];
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
+    if (!frictional_) {
+        mode_[k] = TangentialMode::slip_forward;  // μ = 0: T = μ Fn = 0
+        return false;
+    }
+    const CohortPoint p = evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11);
+    if (!in_contact(k, p) || mode_[k] == TangentialMode::stick) return false;  // onsets: begin_phase
+    const double sign = mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0;
+    if (restick_margin(k, p, sign) <= 0.0) return false;
+    const CohortPoint here = evaluate_cohort(pair, c, history_[k], stretch);
+    const double t = tangential_force(k, here, y);
+    mode_[k] = TangentialMode::stick;
+    y[1 + k] = unloading_form(phase_) ? (here.tangential_stiffness > 0.0 ? t / here.tangential_stiffness : 0.0) : t;
+    return true;
+}
+
 bool CompactionProblem::update_modes(double stretch, double* y) {
     bool changed = false;
-    // Decide just past the point, in the direction of motion: the cap is exactly here.
-    const double probe = stretch + direction_ * 1e-11;
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
-        const Cohort& c = model_.cohorts[k];
-        const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-        const CohortPoint p = evaluate_cohort(pair, c, history_[k], probe);
-        if (!frictional_) {
-            mode_[k] = TangentialMode::slip_forward;  // μ = 0: T = μ Fn = 0
-            continue;
-        }
-        if (!in_contact(k, p)) continue;  // onset modes are set by begin_phase
-        TangentialMode next = mode_[k];
-        if (mode_[k] != TangentialMode::stick) {
-            const double sign = mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0;
-            if (restick_margin(k, p, sign) > 0.0) {
-                const CohortPoint here = evaluate_cohort(pair, c, history_[k], stretch);
-                const double t = tangential_force(k, here, y);
-                next = TangentialMode::stick;
-                y[1 + k] = unloading_form(phase_) ? (here.tangential_stiffness > 0.0 ? t / here.tangential_stiffness : 0.0) : t;
-            }
-        }
-        if (next != mode_[k]) changed = true;
-        mode_[k] = next;
-    }
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) changed = update_mode(k, stretch, y) || changed;
     return changed;
 }
 
-void CompactionProblem::apply_events(const int* flags, double stretch, double* y) {
-    if (!frictional_) return;
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
-        const int onset_forward = flags[1 + 2 * k], onset_backward = flags[2 + 2 * k];
-        if (!onset_forward && !onset_backward) continue;
-        if (mode_[k] == TangentialMode::stick) {
-            // Slide only if sticking cannot keep T inside the cone from here on; else stay stuck at the limit.
-            const Cohort& c = model_.cohorts[k];
-            const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-            const double sign = onset_forward ? 1.0 : -1.0;
-            const CohortPoint ahead = evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11);
-            if (restick_margin(k, ahead, sign) <= 0.0)
-                mode_[k] = onset_forward ? TangentialMode::slip_forward : TangentialMode::slip_backward;
-        } else if (onset_forward) {
-            const Cohort& c = model_.cohorts[k];
-            const CohortPoint here = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
-            const double t = tangential_force(k, here, y);
-            mode_[k] = TangentialMode::stick;
-            y[1 + k] = unloading_form(phase_) ? (here.tangential_stiffness > 0.0 ? t / here.tangential_stiffness : 0.0) : t;
-        }
+void CompactionProblem::apply_event(std::size_t k, int onset_forward, int onset_backward, double stretch, double* y) {
+    if (!frictional_ || (!onset_forward && !onset_backward)) return;
+    const Cohort& c = model_.cohorts[k];
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
+    if (mode_[k] == TangentialMode::stick) {
+        // Slide only if sticking cannot keep T inside the cone from here on; else stay stuck at the limit.
+        const double sign = onset_forward ? 1.0 : -1.0;
+        const CohortPoint ahead = evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11);
+        if (restick_margin(k, ahead, sign) <= 0.0)
+            mode_[k] = onset_forward ? TangentialMode::slip_forward : TangentialMode::slip_backward;
+    } else if (onset_forward) {
+        const CohortPoint here = evaluate_cohort(pair, c, history_[k], stretch);
+        const double t = tangential_force(k, here, y);
+        mode_[k] = TangentialMode::stick;
+        y[1 + k] = unloading_form(phase_) ? (here.tangential_stiffness > 0.0 ? t / here.tangential_stiffness : 0.0) : t;
     }
+}
+
+void CompactionProblem::apply_events(const int* flags, double stretch, double* y) {
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) apply_event(k, flags[1 + 2 * k], flags[2 + 2 * k], stretch, y);
 }
 
 }  // namespace granpress::medium

@@ -46,6 +46,19 @@ public:
     // Applies the events flagged by the integrator at `stretch`.
     void apply_events(const int* flags, double stretch, double* y);
 
+    // One cohort at a time (the cohorts are independent under strain control; only the stop
+    // condition couples them): y is the full state vector, only y[1 + k] is read or written.
+    std::size_t cohort_count() const { return model_.cohorts.size(); }
+    void cohort_rhs(std::size_t k, double stretch, const double* y, double* rate) const;
+    void cohort_roots(std::size_t k, double stretch, const double* y, double* g2) const;
+    void cohort_directions(std::size_t k, int* directions2) const;
+    void cohort_breakpoints(std::size_t k, double stretch, double limit, std::vector<double>& out) const;
+    bool update_mode(std::size_t k, double stretch, double* y);
+    void apply_event(std::size_t k, int onset_forward, int onset_backward, double stretch, double* y);
+    double tangential_tolerance(std::size_t k) const;
+    const std::vector<TangentialMode>& modes() const { return mode_; }
+    void set_modes(const std::vector<TangentialMode>& modes) { mode_ = modes; }
+
     bool frictional() const { return frictional_; }
     Phase phase() const { return phase_; }
     double direction() const { return direction_; }
@@ -60,7 +73,7 @@ public:
 private:
     double tangential_force(std::size_t k, const CohortPoint& p, const double* y) const;
     bool in_contact(std::size_t k, const CohortPoint& p) const;
-    double tangential_tolerance(std::size_t k) const;
+    void cohort_terms(std::size_t k, const CohortPoint& p, bool contact, const double* y, double* rate, double* g2) const;
     double restick_margin(std::size_t k, const CohortPoint& p, double sign) const;
     BedStress bed(double stretch, const double* y, double& sliding, double* ydot = nullptr, double* g = nullptr) const;
 
