@@ -49,6 +49,7 @@ public:
     // One cohort at a time (the cohorts are independent under strain control; only the stop
     // condition couples them): y is the full state vector, only y[1 + k] is read or written.
     std::size_t cohort_count() const { return model_.cohorts.size(); }
+    double orientation_cosine(std::size_t k) const { return model_.cohorts[k].orientation_cosine; }
     void cohort_rhs(std::size_t k, double stretch, const double* y, double* rate) const;
     void cohort_roots(std::size_t k, double stretch, const double* y, double* g2) const;
     void cohort_directions(std::size_t k, int* directions2) const;

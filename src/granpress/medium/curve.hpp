@@ -30,7 +30,10 @@ struct CurveRequest {
     int points = 100;  // output points per phase (the events and phase ends are added)
     DieColumn die;     // die-wall friction (Janssen); diameter 0 = none
     double relative_tolerance = 1e-8;  // integrators (CVODE, Odeint)
-    double absolute_tolerance_force = 1e-12;  // N, for the tangential forces
+    // With friction: integrate each cohort alone (they are independent under strain control) and
+    // locate the stop with the whole bed only on the bracketing output interval. false: the whole
+    // bed as one system throughout (the reference path; its cost grows as cohorts² × events).
+    bool cohort_by_cohort = true;
 };
 
 struct CurvePoint {

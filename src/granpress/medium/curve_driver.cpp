@@ -57,9 +57,9 @@ struct PhaseEnd {
 
 PhaseEnd integrate_phase(CompactionProblem& problem, Integrator& integrator, Curve& curve, std::vector<double>& y,
                          std::vector<int>& flags, Phase phase, double from, double limit, double grid_end,
-                         double stop_pressure, int points) {
+                         double stop_pressure, int points, bool begin = true) {
     problem.set_stop_pressure(stop_pressure);
-    problem.begin_phase(phase, from, y.data());
+    if (begin) problem.begin_phase(phase, from, y.data());
     integrator.start(problem, from, y.data());
     if (curve.points.empty()) curve.points.push_back(problem.point(from, y.data()));
     const auto list = targets(from, limit, problem.direction(), problem.breakpoints(from, limit), grid_end, points);
@@ -98,6 +98,153 @@ PhaseEnd integrate_phase(CompactionProblem& problem, Integrator& integrator, Cur
     return {limit, false};
 }
 
+
+// One cohort as its own one-equation system: under strain control the cohorts are independent,
+// only the stop condition couples them (DESIGN 1.6). `full` is a full-length state vector of
+// which only entry 1 + k is used.
+class CohortSystem final : public OdeSystem {
+public:
+    CohortSystem(CompactionProblem& problem, std::size_t cohort, std::vector<double>& full)
+        : problem_(problem), k_(cohort), full_(full) {}
+    int size() const override { return 1; }
+    int root_count() const override { return 2; }
+    void rhs(double stretch, const double* y, double* ydot) override {
+        full_[1 + k_] = y[0];
+        problem_.cohort_rhs(k_, stretch, full_.data(), ydot);
+    }
+    void roots(double stretch, const double* y, double* g) override {
+        full_[1 + k_] = y[0];
+        problem_.cohort_roots(k_, stretch, full_.data(), g);
+    }
+    void absolute_tolerances(double* atol) const override { atol[0] = problem_.tangential_tolerance(k_); }
+    void root_directions(int* d) const override { problem_.cohort_directions(k_, d); }
+
+private:
+    CompactionProblem& problem_;
+    std::size_t k_;
+    std::vector<double>& full_;
+};
+
+double problem_cosine(const CompactionProblem& problem, std::size_t k) { return problem.orientation_cosine(k); }
+
+// A phase cohort by cohort (pass A: each cohort integrated alone across the scan nodes, its
+// events and cap stops its own), then the bed assembled at the nodes (pass B) and the stop
+// located by the global problem on the one node interval that brackets it. Same physics, same
+// events, same integrators as integrate_phase; the cost grows as cohorts × (steps + events)
+// instead of cohorts × events × cohorts.
+PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrator, Integrator& global,
+                         Curve& curve, std::vector<double>& y, std::vector<int>& flags, Phase phase, double from,
+                         double limit, double grid_end, double stop_pressure, int points) {
+    problem.set_stop_pressure(0.0);
+    problem.begin_phase(phase, from, y.data());
+    if (curve.points.empty()) curve.points.push_back(problem.point(from, y.data()));
+    const double direction = problem.direction();
+    // Scan nodes: the output grid up to grid_end, then on to the limit at the same spacing.
+    std::vector<double> nodes;
+    const int n = std::max(points, 2);
+    const double spacing = (grid_end - from) / (n - 1);
+    for (int i = 1; i < n; ++i) nodes.push_back(from + spacing * i);
+    if (spacing != 0.0)
+        for (double l = grid_end + spacing; direction < 0.0 ? l > limit : l < limit; l += spacing) nodes.push_back(l);
+    while (!nodes.empty() && (direction < 0.0 ? nodes.back() <= limit : nodes.back() >= limit)) nodes.pop_back();
+    nodes.push_back(limit);
+    const std::size_t cohorts = problem.cohort_count(), count = nodes.size();
+    std::vector<double> values(count * cohorts, 0.0);
+    std::vector<TangentialMode> modes(count * cohorts);
+    const std::vector<TangentialMode> start_modes = problem.modes();
+    std::vector<double> full = y, bps;
+    std::vector<int> flags2(2, 0);
+
+    for (std::size_t k = 0; k < cohorts; ++k) {  // pass A
+        CohortSystem system(problem, k, full);
+        double yk = y[1 + k];
+        full[1 + k] = yk;
+        bps.clear();
+        problem.cohort_breakpoints(k, from, limit, bps);
+        if (direction < 0.0) std::sort(bps.begin(), bps.end(), std::greater<>());
+        else std::sort(bps.begin(), bps.end());
+        cohort_integrator.forget_step_size();
+        cohort_integrator.start(system, from, &yk);
+        std::size_t next_bp = 0;
+        double here = from;
+        int events_here = 0;
+        for (std::size_t i = 0; i < count; ++i) {
+            for (;;) {
+                const bool bp_first = next_bp < bps.size() && (direction < 0.0 ? bps[next_bp] > nodes[i] : bps[next_bp] < nodes[i]);
+                const double target = bp_first ? bps[next_bp] : nodes[i];
+                AdvanceResult r;
+                try {
+                    // Output nodes are interpolated; the stop is the next breakpoint (or the limit).
+                    const double stop = next_bp < bps.size() ? bps[next_bp] : limit;
+                    r = cohort_integrator.advance_output(target, stop, &yk);
+                } catch (const NumericalError& e) {
+                    throw NumericalError(fmt::format("{} (cohort {} of {}, cos θ0 = {:.4f}, phase {})", e.what(), k, cohorts,
+                                                     problem_cosine(problem, k), phase_name(phase)));
+                }
+                full[1 + k] = yk;
+                if (r.root) {
+                    cohort_integrator.root_flags(flags2.data());
+                    ++curve.stats.events;
+                    events_here = std::abs(r.stretch - here) < 1e-9 ? events_here + 1 : 0;
+                    here = r.stretch;
+                    if (events_here > 32)
+                        throw NumericalError(fmt::format("event chattering at stretch {:.15g} (cohort {}, phase {})",
+                                                         here, k, phase_name(phase)));
+                    problem.apply_event(k, flags2[0], flags2[1], r.stretch, full.data());
+                    yk = full[1 + k];
+                    cohort_integrator.start(system, r.stretch, &yk);
+                    continue;
+                }
+                if (!bp_first) break;
+                ++next_bp;
+                ++curve.stats.breakpoints;
+                if (problem.update_mode(k, target, full.data())) {
+                    yk = full[1 + k];
+                    cohort_integrator.start(system, target, &yk);
+                }
+            }
+            values[i * cohorts + k] = yk;
+            modes[i * cohorts + k] = problem.modes()[k];
+        }
+    }
+
+    // Pass B: the bed at the nodes; the first node past the stop brackets it.
+    std::vector<TangentialMode> node_modes(cohorts);
+    auto load_node = [&](std::size_t i) {
+        for (std::size_t k = 0; k < cohorts; ++k) {
+            full[1 + k] = values[i * cohorts + k];
+            node_modes[k] = modes[i * cohorts + k];
+        }
+        problem.set_modes(node_modes);
+    };
+    double previous_stretch = from, previous_pressure = problem.upper_pressure(from, y.data());
+    const std::vector<TangentialMode> modes_at_start = start_modes;
+    std::vector<double> previous_y = y;
+    std::vector<TangentialMode> previous_modes = modes_at_start;
+    for (std::size_t i = 0; i < count; ++i) {
+        load_node(i);
+        const double pressure = problem.upper_pressure(nodes[i], full.data());
+        full[0] = previous_y[0] - 0.5 * (pressure + previous_pressure) * (nodes[i] - previous_stretch);  // trapezoid
+        const bool crossed = stop_pressure > 0.0 && (direction < 0.0 ? pressure >= stop_pressure : pressure <= stop_pressure);
+        if (crossed) {
+            // The global problem from the last node before the stop: exact stop, exact work.
+            problem.set_modes(previous_modes);
+            y = previous_y;
+            const PhaseEnd end = integrate_phase(problem, global, curve, y, flags, phase, previous_stretch, nodes[i],
+                                                 nodes[i], stop_pressure, 2, false);
+            return {end.stretch, true};
+        }
+        const bool output = i + 1 < static_cast<std::size_t>(n) || i + 1 == count;
+        if (output) curve.points.push_back(problem.point(nodes[i], full.data()));
+        previous_stretch = nodes[i];
+        previous_pressure = pressure;
+        previous_y = full;
+        previous_modes = node_modes;
+    }
+    y = previous_y;
+    problem.set_modes(previous_modes);
+    return {limit, false};
+}
 }  // namespace
 
 static void warn_full_density(Curve& curve) {
@@ -111,15 +258,24 @@ static void warn_full_density(Curve& curve) {
 static Curve integrate_curve(const MediumModel& model, const CurveRequest& request, IntegratorKind kind) {
     if (!request.target_pressure && !request.target_density)
         throw InputError("give a target pressure or a target density for loading");
-    std::unique_ptr<Integrator> integrator;
-    if (kind == IntegratorKind::cvode) integrator = std::make_unique<CvodeIntegrator>(request.relative_tolerance);
-    else integrator = std::make_unique<OdeintIntegrator>(request.relative_tolerance);
+    auto make = [&]() -> std::unique_ptr<Integrator> {
+        if (kind == IntegratorKind::cvode) return std::make_unique<CvodeIntegrator>(request.relative_tolerance);
+        return std::make_unique<OdeintIntegrator>(request.relative_tolerance);
+    };
+    std::unique_ptr<Integrator> integrator = make(), cohort_integrator = make();
 
     Curve curve;
     curve.stats.name = integrator_name(kind);
     CompactionProblem problem(model, request.die);
     std::vector<double> y(static_cast<std::size_t>(problem.size()), 0.0);
     std::vector<int> flags(static_cast<std::size_t>(problem.root_count()), 0);
+    const bool decoupled = request.cohort_by_cohort && problem.frictional();
+    auto phase_run = [&](Phase phase, double from, double limit, double grid_end, double stop) {
+        if (decoupled)
+            return decoupled_phase(problem, *cohort_integrator, *integrator, curve, y, flags, phase, from, limit,
+                                   grid_end, stop, request.points);
+        return integrate_phase(problem, *integrator, curve, y, flags, phase, from, limit, grid_end, stop, request.points);
+    };
     const double floor = model.settings.initial_density / max_modelled_density;
     const double density_limit = request.target_density ? model.settings.initial_density / *request.target_density : floor;
 
@@ -131,8 +287,7 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
     } catch (const InputError&) {
         if (request.target_density) throw;
     }
-    const PhaseEnd load = integrate_phase(problem, *integrator, curve, y, flags, Phase::load, 1.0, density_limit,
-                                          peak_guess, request.target_pressure.value_or(0.0), request.points);
+    const PhaseEnd load = phase_run(Phase::load, 1.0, density_limit, peak_guess, request.target_pressure.value_or(0.0));
     if (!load.stopped && !request.target_density)
         throw InputError(fmt::format("target pressure {:.4g} MPa cannot be reached: the model gives {:.4g} MPa at "
                                      "D = {:g}, the highest density it represents",
@@ -146,18 +301,18 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
     if (request.unload) {
         const double threshold = unloading_end_fraction * curve.peak_pressure;  // DESIGN 1.6, as in DEM
         const double end_guess = unloading_end_stretch(model, request.die, load.stretch, threshold);
-        const PhaseEnd unload = integrate_phase(problem, *integrator, curve, y, flags, Phase::unload, load.stretch,
-                                                1.0, end_guess, threshold, request.points);
+        const PhaseEnd unload = phase_run(Phase::unload, load.stretch, 1.0, end_guess, threshold);
         curve.unload_end_stretch = unload.stretch;
         if (request.reload) {
-            const PhaseEnd reload =
-                integrate_phase(problem, *integrator, curve, y, flags, Phase::reload, unload.stretch, density_limit,
-                                load.stretch, request.target_pressure.value_or(0.0), request.points);
+            const PhaseEnd reload = phase_run(Phase::reload, unload.stretch, density_limit, load.stretch,
+                                              request.target_pressure.value_or(0.0));
             if (!reload.stopped && !request.target_density)
                 throw InputError("reloading cannot reach the target pressure again below the highest modelled density");
         }
     }
     integrator->add_stats(curve.stats);
+    cohort_integrator->add_stats(curve.stats);
+    if (decoupled) curve.stats.name += " (cohort by cohort)";
     return curve;
 }
 

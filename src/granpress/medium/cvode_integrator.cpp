@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -29,6 +30,8 @@ struct CvodeIntegrator::Impl {
     std::string last_error;      // CVODE's own message
     long steps = 0, rhs = 0, starts = 0;
     double initial_step = 0.0;
+    bool forget_step = false;
+    double stop = std::numeric_limits<double>::quiet_NaN();  // the stop time CVODE holds
 
     void free_solver() {
         if (memory) CVodeFree(&memory);
@@ -115,6 +118,7 @@ CvodeIntegrator::~CvodeIntegrator() {
 
 void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0) {
     Impl& m = *impl_;
+    const bool same_system = m.system == &system;
     m.system = &system;
     m.time = stretch0;
     ++m.starts;
@@ -126,9 +130,14 @@ void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0
         CVodeGetLastStep(m.memory, &last_step);
         std::copy(y0, y0 + n, N_VGetArrayPointer(m.state));
         m.check("CVodeReInit", CVodeReInit(m.memory, stretch0, m.state));
+        m.stop = std::numeric_limits<double>::quiet_NaN();  // set again before the next step
         // Restart near the last step size rather than from CVODE's tiny first-step estimate:
         // the solution is smooth across a mode switch except in the one cohort that switched.
-        m.initial_step = 0.1 * std::abs(last_step);  // signed at the first advance (the direction may flip)
+        // Signed at the first advance (the direction may flip). A different system (the next
+        // cohort) may start singular (T ~ (λ0 − λ)^{3/2} at first touch): let CVODE estimate it.
+        m.initial_step = same_system && !m.forget_step ? 0.1 * std::abs(last_step) : 0.0;
+        m.forget_step = false;
+        if (m.initial_step == 0.0) m.check("CVodeSetInitStep", CVodeSetInitStep(m.memory, 0.0));  // estimate
         system.absolute_tolerances(N_VGetArrayPointer(m.tolerances));
         m.check("CVodeSVtolerances", CVodeSVtolerances(m.memory, m.relative_tolerance, m.tolerances));
         m.set_directions();
@@ -143,6 +152,7 @@ void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0
     if (!m.state || !m.tolerances) throw NumericalError("CVODE: cannot allocate vectors");
     std::copy(y0, y0 + n, N_VGetArrayPointer(m.state));
     system.absolute_tolerances(N_VGetArrayPointer(m.tolerances));
+    m.stop = std::numeric_limits<double>::quiet_NaN();
     m.memory = CVodeCreate(CV_ADAMS, m.context);
     if (!m.memory) throw NumericalError("CVODE: CVodeCreate failed");
     m.check("CVodeSetErrHandlerFn", CVodeSetErrHandlerFn(m.memory, error_trampoline, &m));
@@ -153,11 +163,14 @@ void CvodeIntegrator::start(OdeSystem& system, double stretch0, const double* y0
     if (!m.solver) throw NumericalError("CVODE: cannot create the fixed-point solver");
     m.check("CVodeSetNonlinearSolver", CVodeSetNonlinearSolver(m.memory, m.solver));
     m.check("CVodeSetMaxNumSteps", CVodeSetMaxNumSteps(m.memory, m.max_steps));
+    m.check("CVodeSetMaxErrTestFails", CVodeSetMaxErrTestFails(m.memory, 20));
     if (m.roots > 0) m.check("CVodeRootInit", CVodeRootInit(m.memory, m.roots, root_trampoline));
     m.set_directions();
 }
 
-AdvanceResult CvodeIntegrator::advance(double target, double* y) {
+AdvanceResult CvodeIntegrator::advance(double target, double* y) { return advance_output(target, target, y); }
+
+AdvanceResult CvodeIntegrator::advance_output(double target, double stop, double* y) {
     Impl& m = *impl_;
     if (std::abs(target - m.time) <= 1e-14 * std::max(1.0, std::abs(target))) {  // already there (an event at a breakpoint)
         const double* data = N_VGetArrayPointer(m.state);
@@ -169,8 +182,12 @@ AdvanceResult CvodeIntegrator::advance(double target, double* y) {
         m.check("CVodeSetInitStep", CVodeSetInitStep(m.memory, std::copysign(std::min(m.initial_step, 0.5 * std::abs(span)), span)));
         m.initial_step = 0.0;
     }
-    // Never step past the target: targets are breakpoints where the right-hand side has kinks.
-    m.check("CVodeSetStopTime", CVodeSetStopTime(m.memory, target));
+    // Never step past the stop: stops are breakpoints where the right-hand side has kinks. Between
+    // stops CVODE interpolates the output (CV_NORMAL) instead of shortening its steps.
+    if (stop != m.stop) {
+        m.check("CVodeSetStopTime", CVodeSetStopTime(m.memory, stop));
+        m.stop = stop;
+    }
     double reached = m.time;
     const int flag = CVode(m.memory, target, m.state, &reached, CV_NORMAL);
     if (m.pending || flag < 0) {
@@ -181,8 +198,11 @@ AdvanceResult CvodeIntegrator::advance(double target, double* y) {
     const double* data = N_VGetArrayPointer(m.state);
     std::copy(data, data + m.size, y);
     if (flag == CV_ROOT_RETURN) return {reached, true};
+    m.time = target;
     return {target, false};
 }
+
+void CvodeIntegrator::forget_step_size() { impl_->forget_step = true; }
 
 void CvodeIntegrator::root_flags(int* flags) const {
     if (CVodeGetRootInfo(impl_->memory, flags) != CV_SUCCESS) std::fill(flags, flags + impl_->roots, 0);

@@ -20,7 +20,9 @@ public:
 
     void start(OdeSystem& system, double stretch0, const double* y0) override;
     AdvanceResult advance(double target, double* y) override;
+    AdvanceResult advance_output(double target, double stop, double* y) override;
     void root_flags(int* flags) const override;
+    void forget_step_size() override;
     void add_stats(SolverStats& stats) const override;
 
     // Callbacks (public for the C trampolines only).

@@ -36,9 +36,17 @@ public:
     // Integrates to `target` exactly (never past it: targets are breakpoints) or to the first event.
     // y receives the state where it stopped.
     virtual AdvanceResult advance(double target, double* y) = 0;
+    // Output at `target` without stopping there (interpolated, if the integrator can), never
+    // stepping past `stop` (the next breakpoint, at or beyond the target).
+    virtual AdvanceResult advance_output(double target, double stop, double* y) {
+        (void)stop;
+        return advance(target, y);
+    }
     // After a root: flags[i] ≠ 0 for every event function that changed sign there.
     virtual void root_flags(int* flags) const = 0;
     virtual void add_stats(SolverStats& stats) const = 0;
+    // The next start() begins a different solution (another cohort): do not reuse the last step size.
+    virtual void forget_step_size() {}
 };
 
 }  // namespace granpress::medium
