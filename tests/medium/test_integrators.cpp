@@ -158,3 +158,41 @@ TEST_CASE("friction, monotone loading: each cohort's tangential force equals the
         }
     }
 }
+
+TEST_CASE("friction: cohort-by-cohort integration equals the whole-bed system", "[medium][integrators]") {
+    Material m = test_material(0.5);
+    m.wall_friction = 0.2;
+    MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
+    s.orientation_nodes = 16;
+    s.gap_nodes = 4;
+    const MediumModel model = build_medium_model(m, s);
+    CurveRequest request = load_unload(150e6);
+    request.reload = true;
+    request.die = DieColumn{5e-3, 3e-3, 0.2};
+    for (IntegratorKind kind : {IntegratorKind::cvode, IntegratorKind::odeint}) {
+        INFO(integrator_name(kind));
+        request.cohort_by_cohort = true;
+        const Curve a = run_curve(model, request, kind);
+        request.cohort_by_cohort = false;
+        const Curve b = run_curve(model, request, kind);
+        CHECK(a.peak_stretch == Approx(b.peak_stretch).epsilon(1e-8));
+        CHECK(a.unload_end_stretch == Approx(b.unload_end_stretch).epsilon(1e-8));
+        REQUIRE(a.peak_tangential_force.size() == b.peak_tangential_force.size());
+        double largest = 0.0, worst = 0.0;
+        for (std::size_t k = 0; k < a.peak_tangential_force.size(); ++k) {
+            largest = std::max(largest, std::abs(b.peak_tangential_force[k]));
+            worst = std::max(worst, std::abs(a.peak_tangential_force[k] - b.peak_tangential_force[k]));
+        }
+        CHECK(worst < 1e-6 * largest);
+        std::size_t matched = 0;
+        double pressure = 0.0;
+        for (const CurvePoint& p : a.points)
+            for (const CurvePoint& q : b.points)
+                if (p.phase == q.phase && std::abs(p.stretch - q.stretch) < 1e-9 && q.axial_pressure > 1e-3 * b.peak_pressure) {
+                    pressure = std::max(pressure, std::abs(p.axial_pressure - q.axial_pressure) / q.axial_pressure);
+                    ++matched;
+                }
+        CHECK(matched > 100);
+        CHECK(pressure < 1e-6);
+    }
+}
