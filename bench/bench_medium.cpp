@@ -56,8 +56,10 @@ BENCHMARK_CAPTURE(curve, odeint_friction_mono_k0, Case{true, 1, 0.0, IntegratorK
     ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(curve, cvode_friction_3classes_k0, Case{true, 3, 0.0, IntegratorKind::cvode})
     ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
-// The cards' full resolution with friction: slow (seconds), one run.
+// The scenario cards' full resolution with friction (3264 cohorts).
 BENCHMARK_CAPTURE(curve, cvode_friction_3classes_k12, Case{true, 3, 12.0, IntegratorKind::cvode})
-    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(curve, odeint_friction_3classes_k12, Case{true, 3, 12.0, IntegratorKind::odeint})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 
 BENCHMARK_MAIN();
