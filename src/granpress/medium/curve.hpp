@@ -47,7 +47,10 @@ struct CurvePoint {
     double fraction_elastic = 0.0, fraction_plastic = 0.0, fraction_unloading = 0.0, fraction_capped = 0.0,
            fraction_separated = 0.0;
     double fraction_sliding = 0.0;  // share of the force-carrying contacts that slip (friction only)
-    double punch_work = 0.0;        // ∫ P_upper d(H0 − H) / H0: work per initial bed volume, J/m³
+    // ∫ P_upper d(H0 − H) / H0: work per initial bed volume, J/m³. Integrated by the ODE on the
+    // whole-bed path; trapezoid rule on the output points for the algebraic solver and for
+    // frictional phases integrated cohort by cohort (exact again from the last point before a stop).
+    double punch_work = 0.0;
 };
 
 struct SolverStats {

@@ -1,6 +1,10 @@
 // The protocol driver for the integrators (DESIGN 1.6): phases load → unload → reload, each
 // integrated in λ from breakpoint to breakpoint; events (slip onset, re-stick, stop) by the
 // integrator's root finding; a restart of the integrator at every mode switch.
+// Two paths with the same physics and events: the whole bed as one system (integrate_phase), and
+// with friction by default cohort by cohort (decoupled_phase) — the cohorts are independent under
+// strain control, so one restart per event costs one cohort instead of the whole bed; the stop is
+// then located by the whole bed on the one output interval that brackets it.
 #include <algorithm>
 #include <cmath>
 #include <memory>
