@@ -69,10 +69,19 @@ TEST_CASE("monodisperse beds need 48 orientation nodes for < 0.5 % (the cap kink
     CHECK(recovery < 5e-3);
 }
 
-TEST_CASE("node doubling with friction (CVODE), 3 size classes", "[medium][convergence][slow]") {
+TEST_CASE("node doubling with friction (CVODE), 3 size classes", "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 0.0);
     s.size_classes = 3;
     double recovery = 0.0;
     CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::cvode, recovery) < 5e-3);
+    CHECK(recovery < 5e-3);
+}
+
+TEST_CASE("node doubling with friction at the cards' full resolution (births, 3 size classes)",
+          "[medium][convergence][slow]") {
+    MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
+    s.size_classes = 3;
+    double recovery = 0.0;
+    CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::odeint, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }

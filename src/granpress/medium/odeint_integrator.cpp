@@ -82,6 +82,7 @@ AdvanceResult OdeintIntegrator::advance(double target, double* y) {
         m.fresh = false;
         if (r) m.system->roots(m.time, m.scratch.data(), m.g_old.data());
     }
+    long steps_here = 0;  // a guard per call: the step total grows with the number of cohorts
     for (;;) {
         // Clip the step to the target: re-initialising with the remaining span keeps the stepper
         // from integrating across a breakpoint with stale modes.
@@ -90,6 +91,7 @@ AdvanceResult OdeintIntegrator::advance(double target, double* y) {
             m.stepper.initialize(m.stepper.current_state(), m.stepper.current_time(), remaining);
         const auto [t0, t1] = m.stepper.do_step(rhs);
         ++m.steps;
+        ++steps_here;
         if (!std::isfinite(m.stepper.current_state()[0]))
             throw NumericalError(fmt::format("Odeint: the state is not finite at stretch {:.10g}", t1));
         bool crossed = false;
@@ -138,7 +140,7 @@ AdvanceResult OdeintIntegrator::advance(double target, double* y) {
             std::copy(m.scratch.begin(), m.scratch.end(), y);
             return {target, false};
         }
-        if (m.steps > 5'000'000) throw NumericalError(fmt::format("Odeint: too many steps near stretch {:.10g}", t1));
+        if (steps_here > 1'000'000) throw NumericalError(fmt::format("Odeint: too many steps near stretch {:.10g}", t1));
     }
 }
 
