@@ -1,5 +1,6 @@
 // granpress curve: the effective-medium compression curve of a die-compacted bed (issue 3,
 // DESIGN 1.6). Cards first, flags override them; CSV, JSON summary and plot on request.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -31,6 +32,13 @@ struct CurveOptions {
 medium::MediumSettings settings_from(const CurveOptions& o, const std::optional<io::ScenarioCard>& scenario) {
     medium::MediumSettings s;
     if (scenario && scenario->medium) io::read_medium_card(*scenario->medium, s);
+    // A monodisperse bed has one sharp cap kink in cos θ0 instead of one per size pair: 32 nodes
+    // change the pressure by ~0.55 % on doubling, 48 by ~0.3 % (tests/medium/test_convergence.cpp).
+    const bool card_nodes = scenario && scenario->medium && scenario->medium->has("orientation_nodes");
+    if (!o.radius.empty() && !o.orientation_nodes && !card_nodes) {
+        s.orientation_nodes = std::max(s.orientation_nodes, 48);
+        s.gap_nodes = std::max(s.gap_nodes, 24);
+    }
     if (!o.closure.empty())
         s.closure.kind = o.closure == "linear" ? medium::ClosureKind::linear : medium::ClosureKind::neighbour_shell;
     if (o.initial_density) s.initial_density = *o.initial_density;
@@ -106,8 +114,25 @@ void run(const CurveOptions& o) {
                             {"wall_friction", request.die.wall_friction},
                             {"note", "Janssen slice column; the medium state is the column mean (DESIGN 1.6)"}};
         }
-        const auto start = std::chrono::steady_clock::now();
-        curves.push_back(medium::run_curve(model, request, kind));
+        auto start = std::chrono::steady_clock::now();
+        std::string fallback;
+        try {
+            curves.push_back(medium::run_curve(model, request, kind));
+        } catch (const InputError& e) {
+            // --model both: the original (uncapped) law often cannot reach the capped model's
+            // pressure at all; compare it at the capped curve's peak density instead.
+            if (curves.empty() || !request.target_pressure) throw;
+            medium::CurveRequest by_density = request;
+            by_density.target_pressure.reset();
+            double peak_density = 0.0;
+            for (const auto& p : curves.front().points) peak_density = std::max(peak_density, p.relative_density);
+            by_density.target_density = peak_density;
+            fallback = fmt::format("{} ({}); loaded to the capped model's peak density {:.4f} instead", e.what(), name,
+                                   peak_density);
+            start = std::chrono::steady_clock::now();
+            curves.push_back(medium::run_curve(model, by_density, kind));
+        }
+        if (!fallback.empty()) curves.back().warnings.push_back(fallback);
         solve_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         cohorts.push_back(model.cohorts.size());
     }

@@ -17,7 +17,8 @@
 
 namespace granpress::medium {
 
-enum class TangentialMode : std::uint8_t { inactive, stick, slip_forward, slip_backward };
+// The tangential mode a cohort has while in contact (out of contact T = 0 whatever the mode).
+enum class TangentialMode : std::uint8_t { stick, slip_forward, slip_backward };
 
 class CompactionProblem final : public OdeSystem {
 public:
@@ -36,13 +37,28 @@ public:
     void begin_phase(Phase phase, double stretch, double* y);
     // The stop event: upper-punch pressure reaches this value (0: none).
     void set_stop_pressure(double pressure) { stop_pressure_ = pressure; }
-    // Closed-form stretches in the phase's direction up to `limit` where a cohort touches, loses
-    // contact, reaches the cap or rejoins its plastic line: sorted in the direction of motion.
+    // Closed-form stretches in the phase's direction up to `limit` where a cohort reaches the cap
+    // (the one discontinuity of kn while loading), sorted in the direction of motion. Onset,
+    // contact loss and yield stretches are closed form too but need no stop (continuous there).
     std::vector<double> breakpoints(double stretch, double limit) const;
     // Re-decides modes just past `stretch` (after a breakpoint or event); returns true if any changed.
     bool update_modes(double stretch, double* y);
     // Applies the events flagged by the integrator at `stretch`.
     void apply_events(const int* flags, double stretch, double* y);
+
+    // One cohort at a time (the cohorts are independent under strain control; only the stop
+    // condition couples them): y is the full state vector, only y[1 + k] is read or written.
+    std::size_t cohort_count() const { return model_.cohorts.size(); }
+    double orientation_cosine(std::size_t k) const { return model_.cohorts[k].orientation_cosine; }
+    void cohort_rhs(std::size_t k, double stretch, const double* y, double* rate) const;
+    void cohort_roots(std::size_t k, double stretch, const double* y, double* g2) const;
+    void cohort_directions(std::size_t k, int* directions2) const;
+    void cohort_breakpoints(std::size_t k, double stretch, double limit, std::vector<double>& out) const;
+    bool update_mode(std::size_t k, double stretch, double* y);
+    void apply_event(std::size_t k, int onset_forward, int onset_backward, double stretch, double* y);
+    double tangential_tolerance(std::size_t k) const;
+    const std::vector<TangentialMode>& modes() const { return mode_; }
+    void set_modes(const std::vector<TangentialMode>& modes) { mode_ = modes; }
 
     bool frictional() const { return frictional_; }
     Phase phase() const { return phase_; }
@@ -57,8 +73,10 @@ public:
 
 private:
     double tangential_force(std::size_t k, const CohortPoint& p, const double* y) const;
+    bool in_contact(std::size_t k, const CohortPoint& p) const;
+    void cohort_terms(std::size_t k, const CohortPoint& p, bool contact, const double* y, double* rate, double* g2) const;
     double restick_margin(std::size_t k, const CohortPoint& p, double sign) const;
-    BedStress bed(double stretch, const double* y, double& sliding) const;
+    BedStress bed(double stretch, const double* y, double& sliding, double* ydot = nullptr, double* g = nullptr) const;
 
     const MediumModel& model_;
     DieColumn die_;
@@ -69,6 +87,7 @@ private:
     double min_stretch_ = 1.0;    // smallest λ reached before this phase
     double stop_pressure_ = 0.0;
     std::vector<contact::NormalHistory> history_;  // at the phase start
+    std::vector<double> noise_floor_;              // per cohort: forces below it are integration noise
     std::vector<TangentialMode> mode_;
 };
 

@@ -30,7 +30,10 @@ struct CurveRequest {
     int points = 100;  // output points per phase (the events and phase ends are added)
     DieColumn die;     // die-wall friction (Janssen); diameter 0 = none
     double relative_tolerance = 1e-8;  // integrators (CVODE, Odeint)
-    double absolute_tolerance_force = 1e-12;  // N, for the tangential forces
+    // With friction: integrate each cohort alone (they are independent under strain control) and
+    // locate the stop with the whole bed only on the bracketing output interval. false: the whole
+    // bed as one system throughout (the reference path; its cost grows as cohorts² × events).
+    bool cohort_by_cohort = true;
 };
 
 struct CurvePoint {
@@ -44,7 +47,10 @@ struct CurvePoint {
     double fraction_elastic = 0.0, fraction_plastic = 0.0, fraction_unloading = 0.0, fraction_capped = 0.0,
            fraction_separated = 0.0;
     double fraction_sliding = 0.0;  // share of the force-carrying contacts that slip (friction only)
-    double punch_work = 0.0;        // ∫ P_upper d(H0 − H) / H0: work per initial bed volume, J/m³
+    // ∫ P_upper d(H0 − H) / H0: work per initial bed volume, J/m³. Integrated by the ODE on the
+    // whole-bed path; trapezoid rule on the output points for the algebraic solver and for
+    // frictional phases integrated cohort by cohort (exact again from the last point before a stop).
+    double punch_work = 0.0;
 };
 
 struct SolverStats {
