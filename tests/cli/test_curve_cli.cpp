@@ -2,6 +2,8 @@
 // and JSON keys of DESIGN 3.1, and the exit codes of DESIGN 3.
 #include <catch2/catch.hpp>
 
+#include "granpress/io/scenario_card.hpp"
+
 #include <sys/wait.h>
 
 #include <cmath>
@@ -105,7 +107,9 @@ TEST_CASE("curve on the MCC card and the reference scenario: load to 200 MPa and
     const auto summary = nlohmann::json::parse(in);
     CHECK(summary["peak_pressure_Pa"].get<double>() == Approx(200e6).epsilon(1e-6));
     CHECK(summary["elastic_recovery"].get<double>() > 0.0);
-    CHECK(summary["inputs"]["die"]["diameter_m"].get<double>() == Approx(3e-3));
+    // The die is echoed as the scenario card gives it.
+    const double die = granpress::io::load_scenario_card("models/scenarios/die-small.toml").die.diameter;
+    CHECK(summary["inputs"]["die"]["diameter_m"].get<double>() == Approx(die).epsilon(1e-15));
     const auto data = granpress::io::read_csv(csv.string());
     const auto upper = data.numbers("upper_punch_pressure_Pa"), lower = data.numbers("lower_punch_pressure_Pa");
     bool janssen = false;

@@ -57,7 +57,7 @@ TEST_CASE("neighbour shell: nodes in u integrate N(r) exactly; contacts form alo
 
 TEST_CASE("surface rule: contact shares sum to 1, equal classes reduce to the monodisperse bed", "[medium][closure]") {
     const ClassSet set = make_class_set({{200e-6, 0.3}, {400e-6, 0.3}, {700e-6, 0.4}});
-    const auto pairs = make_pair_types(test_material(), NormalModel::thornton_ning_capped, set);
+    const auto pairs = make_pair_types(Formulation::single(test_material()), NormalModel::thornton_ning_capped, set);
     double total = 0.0;
     for (const PairType& p : pairs) total += p.share;
     CHECK(total == Approx(1.0).epsilon(1e-14));
