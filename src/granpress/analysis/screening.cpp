@@ -2,10 +2,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include "granpress/analysis/compaction_summary.hpp"
 #include "granpress/core/error.hpp"
+#include "granpress/medium/die_wall.hpp"
 #include "granpress/medium/medium_model.hpp"
 
 namespace granpress::analysis {
@@ -16,15 +16,8 @@ ScreenOutcome screen_formulation(const Formulation& formulation, const ScreenSet
         const auto start = std::chrono::steady_clock::now();
         const medium::MediumModel model = medium::build_medium_model(formulation, setup.settings);
         medium::CurveRequest request = setup.request;
-        if (setup.die.diameter > 0.0 && (setup.fill.particle_count || setup.fill.fill_height)) {
-            const double area = 0.25 * std::numbers::pi * setup.die.diameter * setup.die.diameter;
-            request.die.die_diameter = setup.die.diameter;
-            request.die.wall_friction = formulation.components.front().material.wall_friction;
-            request.die.initial_height =
-                setup.fill.fill_height ? *setup.fill.fill_height
-                                       : static_cast<double>(*setup.fill.particle_count) * model.mean_particle_volume /
-                                             (setup.settings.initial_density * area);
-        }
+        request.die = medium::die_column(setup.die, setup.fill, formulation.components.front().material.wall_friction,
+                                         setup.settings.initial_density, model.mean_particle_volume);
         const medium::Curve curve = medium::run_curve(model, request, setup.integrator);
         out.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

@@ -101,14 +101,8 @@ void run(const CurveOptions& o) {
         const medium::MediumModel model = medium::build_medium_model(material, s);
         if (scenario && scenario->die.diameter > 0.0) {
             io::check_cap_against_yield(material, o.scenario, scenario->die.diameter);
-            request.die.die_diameter = scenario->die.diameter;
-            request.die.wall_friction = material.wall_friction;
-            const double area = std::numbers::pi * 0.25 * scenario->die.diameter * scenario->die.diameter;
-            if (scenario->fill.fill_height) request.die.initial_height = *scenario->fill.fill_height;
-            else if (scenario->fill.particle_count)
-                request.die.initial_height =
-                    static_cast<double>(*scenario->fill.particle_count) * model.mean_particle_volume / (s.initial_density * area);
-            else request.die.die_diameter = 0.0;
+            request.die = medium::die_column(scenario->die, scenario->fill, material.wall_friction, s.initial_density,
+                                             model.mean_particle_volume);
             if (request.die.die_diameter > 0.0)
                 die_json = {{"diameter_m", request.die.die_diameter}, {"initial_height_m", request.die.initial_height},
                             {"wall_friction", request.die.wall_friction},

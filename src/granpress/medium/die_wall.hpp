@@ -6,6 +6,9 @@
 // P_lower = P_upper exp(−β); on unloading the bed expands upward, the friction reverses and
 // P_lower = P_upper exp(+β). β = 4 μw K H / Ddie.
 #include <cmath>
+#include <numbers>
+
+#include "granpress/material/process.hpp"
 
 namespace granpress::medium {
 
@@ -14,6 +17,18 @@ struct DieColumn {
     double initial_height = 0.0;  // H0, m
     double wall_friction = 0.0;   // μw
 };
+
+// The column of a scenario: the bed height H0 from the fill height, or from the particle count
+// at the initial density (solid volume / D0 over the die area). No fill given: no die wall.
+inline DieColumn die_column(const Die& die, const Fill& fill, double wall_friction, double initial_density,
+                            double mean_particle_volume) {
+    if (!(die.diameter > 0.0) || (!fill.fill_height && !fill.particle_count)) return {};
+    const double area = 0.25 * std::numbers::pi * die.diameter * die.diameter;
+    const double height = fill.fill_height ? *fill.fill_height
+                                           : static_cast<double>(*fill.particle_count) * mean_particle_volume /
+                                                 (initial_density * area);
+    return {die.diameter, height, wall_friction};
+}
 
 struct PunchPressures {
     double upper = 0.0, lower = 0.0;
