@@ -20,7 +20,7 @@ namespace granpress::cli::commands {
 namespace {
 
 struct ScreenOptions {
-    std::string grid, out, markdown, integrator = "cvode";
+    std::string grid, out, markdown, integrator = "odeint";
     int threads = 1;
     int points = 60;
 };
@@ -34,7 +34,9 @@ analysis::ScreenSetup setup_from(const io::ScreenCard& grid, const ScreenOptions
     setup.request.unload = p.unload;
     setup.request.reload = false;  // a screen reports the first load–unload cycle
     setup.request.points = o.points;
-    setup.integrator = o.integrator == "odeint" ? medium::IntegratorKind::odeint : medium::IntegratorKind::cvode;
+    setup.integrator = o.integrator == "odeint"      ? medium::IntegratorKind::odeint
+                       : o.integrator == "algebraic" ? medium::IntegratorKind::algebraic
+                                                     : medium::IntegratorKind::cvode;
     setup.die = grid.scenario.die;
     setup.fill = grid.scenario.fill;
     setup.target_pressures = grid.target_pressures;
@@ -153,7 +155,10 @@ void add_screen(CLI::App& app) {
     sub->add_option("--out", o->out, "CSV table (one row per formulation)")->required();
     sub->add_option("--markdown", o->markdown, "the same table as Markdown");
     sub->add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 256));
-    sub->add_option("--integrator", o->integrator, "ODE integrator")->check(CLI::IsMember({"cvode", "odeint"}));
+    sub->add_option("--integrator", o->integrator,
+                    "odeint (default: the faster of the two, agreeing with cvode to 1e-8), cvode, or algebraic "
+                    "(frictionless grids only: closed form)")
+        ->check(CLI::IsMember({"cvode", "odeint", "algebraic"}));
     sub->add_option("--points", o->points, "output points per phase of each curve")->check(CLI::Range(10, 100000));
     sub->callback([o] { run(*o); });
 }
