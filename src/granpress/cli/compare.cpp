@@ -32,6 +32,7 @@ struct CompareOptions {
     std::string material, scenario, dem_run, out_dir, integrator = "cvode";
     int threads = 0;
     bool calibrate = false;
+    std::optional<double> start_density;
 };
 
 json read_json(const std::string& path) {
@@ -132,14 +133,27 @@ void run(const CompareOptions& o) {
 
     // 2. The medium from the same state. Linear closure: Z0 measured, k = DEM dZ/dD on loading
     // up to 0.85; neighbour-shell: the measured N(r) of the filled bed (strictly increasing rows).
+    // With --start-density the medium starts from the DEM bed at that density instead (Z0 = DEM Z
+    // there): the rearrangement below it is left to DEM, which the affine model cannot do
+    // (DESIGN 1.6). N(r) is measured on the filled bed only, so that run has the linear closure only.
     medium::MediumSettings base;
     if (scenario.medium) io::read_medium_card(*scenario.medium, base);
     base.model = normal_model_flag(model_name);
-    base.initial_density = d0;
-    const double dem_slope = analysis::slope_through(d0, z0, dem_load.density, dem_load.coordination, d0, 0.85);
+    double start_density = d0, start_coordination = z0;
+    if (o.start_density) {
+        const auto z = analysis::value_at(dem_load, dem_load.coordination, *o.start_density);
+        if (!z || *o.start_density <= d0)
+            throw InputError(fmt::format("option --start-density: {:g} is not on the DEM loading branch ({:.4f} to {:.4f})",
+                                         *o.start_density, d0, dem_load.density.back()));
+        start_density = *o.start_density;
+        start_coordination = *z;
+    }
+    base.initial_density = start_density;
+    const double dem_slope = analysis::slope_through(start_density, start_coordination, dem_load.density,
+                                                     dem_load.coordination, start_density, 0.85);
     medium::MediumSettings linear = base;
     linear.closure.kind = medium::ClosureKind::linear;
-    linear.closure.initial_coordination = z0;
+    linear.closure.initial_coordination = start_coordination;
     linear.closure.coordination_slope = std::max(0.0, dem_slope);
     medium::MediumSettings shell = base;
     shell.closure.kind = medium::ClosureKind::neighbour_shell;
@@ -158,11 +172,12 @@ void run(const CompareOptions& o) {
     request.unload = true;
     request.points = 200;
     request.die.die_diameter = scenario.die.diameter;
-    request.die.initial_height = number(dem, "initial_height_m", summary_path);
+    request.die.initial_height = number(dem, "initial_height_m", summary_path) * d0 / start_density;
     request.die.wall_friction = card.material.wall_friction;
     const medium::IntegratorKind kind =
         o.integrator == "odeint" ? medium::IntegratorKind::odeint : medium::IntegratorKind::cvode;
-    std::vector<MediumRun> runs{{"linear", linear, {}, {}, 0.0}, {"neighbour-shell", shell, {}, {}, 0.0}};
+    std::vector<MediumRun> runs{{"linear", linear, {}, {}, 0.0}};
+    if (!o.start_density) runs.push_back({"neighbour-shell", shell, {}, {}, 0.0});
     for (MediumRun& r : runs) {
         const auto model = medium::build_medium_model(card.material, r.settings);
         const auto start = std::chrono::steady_clock::now();
@@ -233,7 +248,6 @@ void run(const CompareOptions& o) {
     }
     io::CsvTable affinity{{"relative_density", "cos_theta0_from", "cos_theta0_to", "contacts", "mean_dem_overlap_m",
                            "mean_affine_overlap_m", "dem_to_affine_ratio"}, {}};
-    const double initial_height = number(dem, "initial_height_m", summary_path);
     for (const auto& snap : dem["snapshots"]) {
         const std::string label = snap.value("label", "");
         if (label == "fill") continue;
@@ -252,8 +266,7 @@ void run(const CompareOptions& o) {
             samples.push_back({cos0[i], r0[i], radius[a] + radius[b], overlap[i]});
         }
         const double density = snap["relative_density"].get<double>();
-        const double stretch = d0 / density;  // H/H0 (the die's area is fixed)
-        (void)initial_height;
+            const double stretch = d0 / density;  // H/H0 (the die's area is fixed)
         for (const auto& bin : analysis::non_affinity(samples, stretch, 10)) {
             affinity.add_row({density, bin.cos_from, bin.cos_to, static_cast<long>(bin.contacts), bin.mean_overlap,
                               bin.mean_affine_overlap,
@@ -276,10 +289,11 @@ void run(const CompareOptions& o) {
     for (const auto& r : ranges) metrics["density_ranges"].push_back({{"label", r.label}, {"from", r.from}, {"to", r.to}});
     metrics["notes"] = {"relative error = (medium - DEM)/DEM on the DEM loading branch; pressures below 1e-3 of the peak are skipped",
                         "axial pressure: upper punch; radial: die wall; both solvers use the same Janssen column and 1e-4 unloading end"};
-    // Headline keys (issue 5): the better-resolved neighbour-shell closure is the DEM-measured one.
-    metrics["axial_pressure"] = metrics["closures"]["neighbour-shell"]["axial_pressure"];
-    metrics["radial_pressure"] = metrics["closures"]["neighbour-shell"]["radial_pressure"];
-    metrics["coordination_number"] = metrics["closures"]["neighbour-shell"]["coordination_number"];
+    // Headline keys (issue 5): the DEM-measured N(r) closure (the linear one with --start-density).
+    const std::string headline = runs.back().closure;
+    metrics["headline_closure"] = headline;
+    for (const char* q : {"axial_pressure", "radial_pressure", "coordination_number"}) metrics[q] = metrics["closures"][headline][q];
+    metrics["medium_start_density"] = start_density;
     io::write_file_atomically((fs::path(o.out_dir) / "metrics.json").string(), metrics.dump(2) + "\n");
 
     if (o.calibrate) {
@@ -303,15 +317,17 @@ void run(const CompareOptions& o) {
         io::PlotSpec spec{(fs::path(o.out_dir) / png).string(), title, "relative density D", ylabel, {}, false};
         spec.series.push_back({compare_csv, "relative_density", "dem_" + quantity, "DEM", 1.0, scale, "", ""});
         spec.series.push_back({compare_csv, "relative_density", "medium_linear_" + quantity, "medium, linear closure", 1.0, scale, "", ""});
-        spec.series.push_back({compare_csv, "relative_density", "medium_shell_" + quantity, "medium, DEM N(r)", 1.0, scale, "", ""});
+        if (runs.size() > 1)
+            spec.series.push_back({compare_csv, "relative_density", "medium_shell_" + quantity, "medium, DEM N(r)", 1.0, scale, "", ""});
         io::plot_png(spec);
     };
     plot_closures("pressure.png", fmt::format("{}: upper-punch pressure, {}", card.material.name, model_name),
                   "pressure (MPa)", "axial_pressure_Pa", 1e-6);
     plot_closures("coordination.png", "coordination number Z(D)", "Z", "coordination_number", 1.0);
 
-    fmt::print("granpress compare: {} on {}, law {}; DEM D0 = {:.4f}, Z0 = {:.3f}, dZ/dD = {:.2f}\n", card.material.name,
-               scenario.name, model_name, d0, z0, dem_slope);
+    fmt::print("granpress compare: {} on {}, law {}; DEM D0 = {:.4f}, Z0 = {:.3f}; medium from D = {:.4f} with Z = {:.3f}, "
+               "dZ/dD = {:.2f}\n",
+               card.material.name, scenario.name, model_name, d0, z0, start_density, start_coordination, dem_slope);
     for (const auto& r : runs) {
         const json& m = metrics["closures"][r.closure];
         fmt::print("  {:<16} axial RMS rel. error:", r.closure);
@@ -335,6 +351,8 @@ void add_compare(CLI::App& app) {
     sub->add_option("--out-dir", o->out_dir, "output directory")->required();
     sub->add_option("--integrator", o->integrator, "medium integrator")->check(CLI::IsMember({"cvode", "odeint"}));
     sub->add_option("--threads", o->threads, "DEM threads (default: all)");
+    sub->add_option("--start-density", o->start_density,
+                    "start the medium from the DEM bed at this density (after rearrangement; linear closure only)");
     sub->add_flag("--calibrate", o->calibrate, "write the DEM-measured closure (closure.toml + neighbour_count.csv)");
     sub->callback([o] { run(*o); });
 }

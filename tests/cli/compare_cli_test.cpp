@@ -1,0 +1,71 @@
+// `granpress compare` end to end on a tiny die: DEM is run, the medium started from its state,
+// and every output is read back (compare.csv, metrics.json, non_affinity.csv, the calibrated
+// closure card); an existing DEM run is reused and gives the same table.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "granpress/io/card.hpp"
+#include "granpress/io/csv.hpp"
+#include "granpress/io/medium_card.hpp"
+#include "run_granpress.hpp"
+
+using namespace granpress;
+using namespace granpress::test;
+
+TEST_CASE("compare runs DEM and the medium from the same state; outputs read back", "[cli][compare]") {
+    Scratch scratch("compare");
+    const auto out = scratch.dir / "out";
+    Run r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml "
+                          "--threads 2 --calibrate --out-dir " + quoted(out.string()), scratch);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto table = io::read_csv((out / "compare.csv").string());
+    for (const char* c : {"relative_density", "dem_axial_pressure_Pa", "medium_linear_axial_pressure_Pa",
+                          "medium_shell_axial_pressure_Pa", "dem_coordination_number", "medium_shell_coordination_number"})
+        CHECK(table.column(c) >= 0);
+    const auto density = table.numbers("relative_density");
+    REQUIRE(density.size() > 100);
+    for (std::size_t i = 1; i < density.size(); ++i) REQUIRE(density[i] > density[i - 1]);
+
+    const auto metrics = nlohmann::json::parse(slurp(out / "metrics.json"));
+    const double d0 = metrics["dem"]["initial_density"].get<double>();
+    const auto dem = nlohmann::json::parse(slurp(out / "dem" / "summary.json"));
+    CHECK(d0 == dem["initial_density"].get<double>());
+    for (const char* closure : {"linear", "neighbour-shell"})
+        for (const char* q : {"axial_pressure", "radial_pressure", "coordination_number"}) {
+            INFO(closure << " " << q);
+            const auto& m = metrics["closures"][closure][q];
+            CHECK(m["rms_relative_error"].contains("0.70-0.85"));
+            CHECK(m["max_relative_error"].contains("0.85-end"));
+        }
+    CHECK(metrics["closures"]["linear"]["speed_up_over_dem"].get<double>() > 1.0);
+
+    const auto affinity = io::read_csv((out / "non_affinity.csv").string());
+    std::size_t snapshots = 0;  // ten bins in cos θ0 for every snapshot after the fill (D = 0.70, peak, end)
+    for (const auto& s : dem["snapshots"]) snapshots += s["label"] != "fill";
+    CHECK(snapshots >= 1);
+    CHECK(affinity.numbers("contacts").size() == 10 * snapshots);
+
+    // The calibrated closure is a [medium] card the medium reads.
+    const auto closure = io::load_card((out / "closure.toml").string());
+    medium::MediumSettings settings;
+    io::read_medium_card(*closure.subtable("medium"), settings);
+    CHECK(settings.closure.kind == medium::ClosureKind::neighbour_shell);
+    CHECK(settings.initial_density == Approx(d0).epsilon(1e-5));
+    CHECK(settings.closure.table_count.size() >= 2);
+
+    // The same DEM run, reused: the same table.
+    const auto again = scratch.dir / "again";
+    r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml --dem-run " +
+                          quoted((out / "dem").string()) + " --out-dir " + quoted(again.string()),
+                      scratch);
+    REQUIRE(r.exit_code == 0);
+    CHECK(slurp(again / "compare.csv") == slurp(out / "compare.csv"));
+
+    r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml --dem-run " +
+                          quoted(scratch.dir.string()) + " --out-dir " + quoted(again.string()),
+                      scratch);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("summary.json"));
+}
