@@ -55,6 +55,15 @@ TEST_CASE("compare runs DEM and the medium from the same state; outputs read bac
     CHECK(settings.initial_density == Approx(d0).epsilon(1e-5));
     CHECK(settings.closure.table_count.size() >= 2);
 
+    // ... and that `granpress curve --closure-file` accepts.
+    r = run_granpress("curve --material models/materials/mcc-granules.toml --to-pressure '50 MPa' --closure-file " +
+                          quoted((out / "closure.toml").string()) + " --json " + quoted((scratch.dir / "c.json").string()),
+                      scratch);
+    REQUIRE(r.exit_code == 0);
+    const auto curve = nlohmann::json::parse(slurp(scratch.dir / "c.json"));
+    CHECK(curve["inputs"]["closure"] == "neighbour-shell");
+    CHECK(curve["inputs"]["initial_density"].get<double>() == Approx(d0).epsilon(1e-5));
+
     // The same DEM run, reused: the same table.
     const auto again = scratch.dir / "again";
     r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml --dem-run " +

@@ -21,7 +21,7 @@ namespace granpress::cli::commands {
 namespace {
 
 struct CurveOptions {
-    std::string material, scenario, to_pressure, radius, out, plot, json;
+    std::string material, scenario, closure_file, to_pressure, radius, out, plot, json;
     std::string model = "thornton-ning-capped", closure, integrator = "cvode";
     std::optional<double> to_density, initial_density, initial_coordination, coordination_slope;
     std::optional<int> orientation_nodes, gap_nodes, size_classes;
@@ -32,6 +32,13 @@ struct CurveOptions {
 medium::MediumSettings settings_from(const CurveOptions& o, const std::optional<io::ScenarioCard>& scenario) {
     medium::MediumSettings s;
     if (scenario && scenario->medium) io::read_medium_card(*scenario->medium, s);
+    if (!o.closure_file.empty()) {  // e.g. closure.toml of `granpress compare --calibrate`
+        const io::CardTable closure = io::load_card(o.closure_file);
+        const auto medium = closure.subtable("medium");
+        if (!medium) closure.fail("medium", "missing table [medium] (a closure file holds [medium] keys)");
+        io::read_medium_card(*medium, s);
+        closure.finish();
+    }
     // A monodisperse bed has one sharp cap kink in cos θ0 instead of one per size pair: 32 nodes
     // change the pressure by ~0.55 % on doubling, 48 by ~0.3 % (tests/medium/test_convergence.cpp).
     const bool card_nodes = scenario && scenario->medium && scenario->medium->has("orientation_nodes");
@@ -233,6 +240,8 @@ void add_curve(CLI::App& app) {
                                                 "(DESIGN 1.6); flags override the cards");
     sub->add_option("--material", o->material, "material card (TOML)")->required();
     sub->add_option("--scenario", o->scenario, "scenario card (TOML): [die], [protocol], [medium]");
+    sub->add_option("--closure-file", o->closure_file,
+                    "[medium] keys that override the scenario's, e.g. closure.toml of `compare --calibrate`");
     auto* pressure = sub->add_option("--to-pressure", o->to_pressure, "load to this upper-punch pressure, e.g. \"200 MPa\"");
     sub->add_option("--to-density", o->to_density, "load to this relative density")->excludes(pressure)
         ->check(CLI::Range(0.0, 2.0));
