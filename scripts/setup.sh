@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libsundials-dev libeigen3-dev libboost-dev libgsl-dev catch2 libtomlplusplus-dev
-  libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox
+  libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev gnuplot-nox python3
 )
 missing=()
 for p in "${packages[@]}"; do

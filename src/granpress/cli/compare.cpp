@@ -168,7 +168,9 @@ void run(const CompareOptions& o) {
         throw InputError(fmt::format("{}: neighbour_count.table has fewer than two increasing rows", summary_path));
 
     medium::CurveRequest request;
-    request.target_pressure = peak_pressure;
+    // Same protocol: to the DEM's peak pressure, or to its peak density when the scenario loads to a density.
+    if (scenario.protocol.target_density) request.target_density = number(dem, "max_relative_density", summary_path);
+    else request.target_pressure = peak_pressure;
     request.unload = true;
     request.points = 200;
     request.die.die_diameter = scenario.die.diameter;
