@@ -56,3 +56,25 @@ TEST_CASE("screen: SIGINT leaves a .partial table, no final table, exit 130", "[
     CHECK(partial.cells.size() > 0);
     CHECK(partial.cells.size() < 2000);
 }
+
+TEST_CASE("screen --dem-check runs DEM beside the medium on the extreme rows", "[cli][screen]") {
+    Scratch scratch("screen_dem");
+    const std::string root = fs::current_path().string();
+    const auto grid = scratch.write("grid.toml", "base = \"" + root + "/models/materials/mcc-granules.toml\"\nscenario = \"" +
+                                                     root + "/tests/data/die-tiny.toml\"\n[vary]\nyield_pressure = "
+                                                     "[\"60 MPa\", \"90 MPa\", \"120 MPa\"]\n[targets]\npressures = "
+                                                     "[\"20 MPa\"]\ndensities = [0.7]\n");
+    const auto out = scratch.dir / "t.csv";
+    const Run r = run_granpress("screen --grid " + quoted(grid.string()) + " --dem-check 2 --out " + quoted(out.string()), scratch);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto table = io::read_csv(out.string());
+    const auto status = static_cast<std::size_t>(table.column("dem_status"));
+    // The softest and the stiffest rows (by the medium's peak density) are checked, not the middle one.
+    CHECK(table.cells[0][status] == "ok");
+    CHECK(table.cells[1][status] == "not run");
+    CHECK(table.cells[2][status] == "ok");
+    const auto dem_d = static_cast<std::size_t>(table.column("dem_density_at_20MPa"));
+    // A softer granule (lower Py) compacts further in DEM too.
+    CHECK(std::stod(table.cells[0][dem_d]) > std::stod(table.cells[2][dem_d]));
+}
