@@ -70,10 +70,15 @@ Particles insert_spheres(const Material& m, double die_radius, long count, doubl
 }
 
 double kinetic_ratio(const Simulation& sim, double gravity) {
-    double scale = 0.0;
+    // Translational energy only: a sphere spinning about its contact normal feels no twisting
+    // torque in these laws and would keep the ratio up for ever without moving the packing.
+    double scale = 0.0, kinetic = 0.0;
     const auto& p = sim.particles();
-    for (std::size_t i = 0; i < p.size(); ++i) scale += p.mass[i] * gravity * 2.0 * p.radius[i];
-    return scale > 0.0 ? sim.kinetic_energy() / scale : 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        scale += p.mass[i] * gravity * 2.0 * p.radius[i];
+        kinetic += 0.5 * p.mass[i] * norm2(p.velocity[i]);
+    }
+    return scale > 0.0 ? kinetic / scale : 0.0;
 }
 
 FillResult settle(Simulation& sim, const FillSettings& fill, double gravity, const std::function<void(double)>& on_check) {

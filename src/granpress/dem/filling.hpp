@@ -1,7 +1,8 @@
 #pragma once
 // Filling the die (DESIGN 1.7): random insertion of spheres drawn from the size distribution
 // into a tall column, then settling under gravity with damping until the kinetic energy is a
-// small fraction of Σ m g d. Seeded: the same seed gives the same bed.
+// small fraction of Σ m g d
+// (translational: spin about a contact normal is undamped in these laws). Seeded: the same seed gives the same bed.
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -30,7 +31,7 @@ struct FillResult {
 FillResult settle(Simulation& sim, const FillSettings& fill, double gravity,
                   const std::function<void(double)>& on_check = {});
 
-// KE / Σ m_i g d_i: the settling criterion.
+// Translational KE / Σ m_i g d_i: the settling criterion.
 double kinetic_ratio(const Simulation& sim, double gravity);
 
 }  // namespace granpress::dem

@@ -243,6 +243,24 @@ void Simulation::step() {
     if (settings_.check_stability) check_stability();
 }
 
+namespace {
+template <class T> std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
+}  // namespace
+
+std::size_t Simulation::memory_bytes() const {
+    const auto& p = particles_;
+    std::size_t b = bytes(p.position) + bytes(p.velocity) + bytes(p.angular_velocity) + bytes(p.force) +
+                    bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia);
+    for (const auto& w : wall_)
+        b += bytes(w.history) + bytes(w.force) + bytes(w.normal_force) + bytes(w.overlap) + bytes(w.elastic_energy) +
+             bytes(w.regime);
+    const auto& c = pairs_;
+    b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.force_on_first) + bytes(c.torque_on_first) +
+         bytes(c.torque_on_second) + bytes(c.normal_force) + bytes(c.overlap) + bytes(c.bound_stiffness) +
+         bytes(c.elastic_energy) + bytes(c.regime) + bytes(c.particle_offset) + bytes(c.particle_entry);
+    return b + bytes(position_at_rebuild_) + bytes(stability_ratio_);
+}
+
 double Simulation::kinetic_energy() const {
     double e = 0.0;
     const auto& p = particles_;

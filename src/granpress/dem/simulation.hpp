@@ -69,6 +69,9 @@ public:
     // min_i 0.35 √(m_i / Σ_c (kn + 3.5 kt)) of the last force evaluation (∞ without contacts).
     double stable_time_step() const;
 
+    // Heap memory held by the particles, walls and contact store, bytes.
+    std::size_t memory_bytes() const;
+
     double kinetic_energy() const;       // translational + rotational, with the scaled masses
     double elastic_energy() const;       // recoverable energy in every contact spring
     double gravitational_energy() const; // −Σ m g·x

@@ -1,0 +1,157 @@
+// DEM throughput on the reference bed (issue 4): ≈ 5,000 MCC granules of 200–710 µm in a 10 mm
+// die, Hertz + Mindlin (elastic, the LAMMPS comparison case of DESIGN 4), oedometric compression by
+// the upper punch. Counters: particle-steps/s and contact evaluations/s, for 1 and 2 threads,
+// and heap bytes per particle. When LAMMPS (Debian package `lammps`) is on the PATH, the same
+// bed is written as a data file and run with `pair_style granular` for the same number of steps.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "granpress/dem/filling.hpp"
+#include "granpress/dem/simulation.hpp"
+#include "granpress/dem/time_step.hpp"
+#include "granpress/io/material_card.hpp"
+#include "granpress/io/packing.hpp"
+
+using namespace granpress;
+using namespace granpress::dem;
+
+namespace {
+
+constexpr double die_radius = 5e-3;
+constexpr long granules = 5000;
+constexpr double scaling = 1e4;
+
+const Material& material() {
+    static const Material m = [] {
+        Material m = io::load_material_card(GRANPRESS_SOURCE_DIR "/models/materials/mcc-granules.toml").material;
+        m.rolling_friction = 0.0;  // Hertz + Mindlin only, as the LAMMPS case
+        return m;
+    }();
+    return m;
+}
+
+EngineSettings settings_for(const Particles& p) {
+    double r_min = 1.0;
+    for (double r : p.radius) r_min = std::min(r_min, r);
+    EngineSettings es;
+    es.time_step = 0.05 * rayleigh_time(material(), r_min, scaling);
+    es.density_scaling = scaling;
+    es.gravity = {};
+    es.skin = 0.2 * r_min;
+    es.normal_model = NormalModel::hertz;
+    es.damping_ratio = 0.0;
+    return es;
+}
+
+// A dense bed: random insertion, then pressed by the punch (with damping) to about 1 MPa.
+const Simulation& reference_bed() {
+    static const std::unique_ptr<Simulation> bed = [] {
+        std::mt19937_64 rng(1);
+        Particles p = insert_spheres(material(), die_radius, granules, scaling * material().true_density, 0.2, rng);
+        EngineSettings es = settings_for(p);
+        es.damping_ratio = 0.3;
+        DieWalls walls;
+        walls.die_radius = die_radius;
+        double top = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
+        walls.upper_z = top;
+        walls.upper_velocity = -1.0;
+        auto sim = std::make_unique<Simulation>(material(), es, walls, std::move(p));
+        while (sim->wall_force(Wall::upper_punch) / sim->walls().area() < 1e6) sim->step();
+        sim->walls().upper_velocity = -0.01;  // slow oedometric compression while measuring
+        sim->settings().damping_ratio = 0.0;
+        return sim;
+    }();
+    return *bed;
+}
+
+void BM_dem_reference_bed(benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(0));
+    omp_set_num_threads(threads);
+    Simulation sim = reference_bed();
+    const long evaluations0 = sim.contact_evaluations();
+    long steps = 0;
+    for (auto _ : state) {
+        sim.step();
+        ++steps;
+    }
+    const double n = static_cast<double>(sim.particles().size());
+    state.counters["particle_steps_per_s"] = benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
+    state.counters["contact_evals_per_s"] =
+        benchmark::Counter(static_cast<double>(sim.contact_evaluations() - evaluations0), benchmark::Counter::kIsRate);
+    state.counters["bytes_per_particle"] = static_cast<double>(sim.memory_bytes()) / n;
+    state.counters["particles"] = n;
+    state.counters["pairs_per_particle"] = static_cast<double>(sim.pairs().size()) / n;
+}
+BENCHMARK(BM_dem_reference_bed)->Arg(1)->Arg(2)->UseRealTime()->MinTime(3.0)->Unit(benchmark::kMicrosecond);
+
+// The same bed in LAMMPS, if installed: Hertz (hertz/material) + Mindlin, same step and steps.
+void BM_lammps_reference_bed(benchmark::State& state) {
+    const char* lmp = nullptr;
+    for (const char* name : {"lmp", "lmp_serial", "lmp_stable"}) {
+        if (std::system(fmt::format("command -v {} > /dev/null 2>&1", name).c_str()) == 0) {
+            lmp = name;
+            break;
+        }
+    }
+    if (!lmp) {
+        state.SkipWithError("LAMMPS not installed (Debian package 'lammps'): no peer comparison");
+        for (auto _ : state) {
+        }
+        return;
+    }
+    const Simulation& bed = reference_bed();
+    const auto dir = std::filesystem::temp_directory_path() / "granpress-bench-lammps";
+    std::filesystem::create_directories(dir);
+    std::vector<SphereSpec> spheres;
+    double top = 0.0;
+    for (std::size_t i = 0; i < bed.particles().size(); ++i) {
+        spheres.push_back({bed.particles().position[i], bed.particles().radius[i]});
+        top = std::max(top, bed.particles().position[i].z + bed.particles().radius[i]);
+    }
+    io::write_lammps_data((dir / "bed.data").string(), spheres, die_radius * 1.01, top * 1.01,
+                          scaling * material().true_density, "granpress bench reference bed");
+    const Material& m = material();
+    const long steps = static_cast<long>(state.range(0));
+    std::ofstream(dir / "in.bench") << fmt::format(
+        "units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\nread_data bed.data\n"
+        "pair_style granular\npair_coeff * * hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {mu} damping none\n"
+        "neighbor {skin} bin\nneigh_modify delay 0 every 1 check yes\n"
+        "fix 1 all nve/sphere\n"
+        "fix wall all wall/gran granular hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {wmu} damping none "
+        "zcylinder {rd} NULL\n"
+        "fix lo all wall/gran granular hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {wmu} damping none zplane 0.0 {top}\n"
+        "timestep {dt}\nthermo 0\nrun {steps}\n",
+        fmt::arg("E", m.young_modulus), fmt::arg("nu", m.poisson_ratio), fmt::arg("mu", m.sliding_friction),
+        fmt::arg("wmu", m.wall_friction), fmt::arg("skin", bed.settings().skin), fmt::arg("rd", die_radius),
+        fmt::arg("top", top), fmt::arg("dt", bed.settings().time_step), fmt::arg("steps", steps));
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const int rc = std::system(fmt::format("cd {} && OMP_NUM_THREADS=1 {} -in in.bench -log none -screen none",
+                                               dir.string(), lmp).c_str());
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (rc != 0) {
+            state.SkipWithError("LAMMPS run failed");
+            break;
+        }
+        state.SetIterationTime(seconds);
+    }
+    state.counters["particle_steps_per_s"] =
+        benchmark::Counter(static_cast<double>(spheres.size() * steps), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_lammps_reference_bed)->Arg(2000)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
