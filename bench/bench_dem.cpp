@@ -54,23 +54,30 @@ EngineSettings settings_for(const Particles& p) {
     return es;
 }
 
-// A dense bed: random insertion, then pressed by the punch (with damping) to about 1 MPa.
+// A dense bed: random insertion, then pressed by the punch (with damping) to D ≥ 0.62 and 1 MPa.
 const Simulation& reference_bed() {
     static const std::unique_ptr<Simulation> bed = [] {
         std::mt19937_64 rng(1);
         Particles p = insert_spheres(material(), die_radius, granules, scaling * material().true_density, 0.2, rng);
         EngineSettings es = settings_for(p);
+        const double measuring_step = es.time_step;
+        es.time_step *= 0.4;  // the jamming impacts of the preparation need a smaller step
         es.damping_ratio = 0.3;
         DieWalls walls;
         walls.die_radius = die_radius;
         double top = 0.0;
         for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
         walls.upper_z = top;
-        walls.upper_velocity = -1.0;
+        walls.upper_velocity = -0.5;
         auto sim = std::make_unique<Simulation>(material(), es, walls, std::move(p));
-        while (sim->wall_force(Wall::upper_punch) / sim->walls().area() < 1e6) sim->step();
+        const double solid = sim->particles().solid_volume();
+        auto density = [&] { return solid / (sim->walls().area() * sim->walls().height()); };
+        while (density() < 0.62 || sim->wall_force(Wall::upper_punch) / sim->walls().area() < 1e6) sim->step();
+        sim->walls().upper_velocity = 0.0;
+        for (int k = 0; k < 2000; ++k) sim->step();  // let the bed ring down a little
         sim->walls().upper_velocity = -0.01;  // slow oedometric compression while measuring
         sim->settings().damping_ratio = 0.0;
+        sim->settings().time_step = measuring_step;
         return sim;
     }();
     return *bed;
@@ -126,12 +133,12 @@ void BM_lammps_reference_bed(benchmark::State& state) {
     const long steps = static_cast<long>(state.range(0));
     std::ofstream(dir / "in.bench") << fmt::format(
         "units si\natom_style sphere\nboundary f f f\ncomm_modify vel yes\nread_data bed.data\n"
-        "pair_style granular\npair_coeff * * hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {mu} damping none\n"
+        "pair_style granular\npair_coeff * * hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {mu} \n"
         "neighbor {skin} bin\nneigh_modify delay 0 every 1 check yes\n"
         "fix 1 all nve/sphere\n"
-        "fix wall all wall/gran granular hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {wmu} damping none "
-        "zcylinder {rd} NULL\n"
-        "fix lo all wall/gran granular hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {wmu} damping none zplane 0.0 {top}\n"
+        "fix wall all wall/gran granular hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {wmu} "
+        "zcylinder {rd}\n"
+        "fix lo all wall/gran granular hertz/material {E} 0.0 {nu} tangential mindlin NULL 0.0 {wmu} zplane 0.0 {top}\n"
         "timestep {dt}\nthermo 0\nrun {steps}\n",
         fmt::arg("E", m.young_modulus), fmt::arg("nu", m.poisson_ratio), fmt::arg("mu", m.sliding_friction),
         fmt::arg("wmu", m.wall_friction), fmt::arg("skin", bed.settings().skin), fmt::arg("rd", die_radius),

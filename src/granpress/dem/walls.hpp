@@ -47,7 +47,7 @@ struct WallGeometry {
 inline WallGeometry wall_geometry(const DieWalls& walls, Wall w, const Vec3& x, double radius) {
     switch (w) {
     case Wall::die: {
-        const double r = std::hypot(x.x, x.y);
+        const double r = std::sqrt(x.x * x.x + x.y * x.y);  // not hypot: no overflow here, and 10x cheaper
         // On the axis every direction is as good; the overlap there is negative anyway.
         const Vec3 n = r > 0.0 ? Vec3{x.x / r, x.y / r, 0.0} : Vec3{1.0, 0.0, 0.0};
         return {r + radius - walls.die_radius, n, {}};
