@@ -104,6 +104,25 @@ TEST_CASE("granpress dem: bad [dem] keys exit 2, an unstable time step exits 3",
     fs::remove_all(dir);
 }
 
+TEST_CASE("granpress dem --packing starts from the bed another run wrote", "[dem][cli]") {
+    const fs::path dir = fresh_dir("granpress-dem-packing");
+    fs::create_directories(dir);
+    const fs::path card = dir / "tiny.toml";
+    std::ofstream(card) << "[die]\ndiameter = \"2 mm\"\nparticle_count = 40\n[protocol]\ntarget_pressure = \"5 MPa\"\n"
+                           "punch_speed = \"0.05 m/s\"\n[dem]\ntime_step_factor = 0.02\ndensity_scaling = 1e4\n";
+    const std::string base = "dem --material models/materials/mcc-granules.toml --scenario " + card.string();
+    REQUIRE(run_binary(base + " --out-dir " + (dir / "first").string() + " > /dev/null") == 0);
+    REQUIRE(run_binary(base + " --packing " + (dir / "first" / "filled_bed.csv").string() + " --out-dir " +
+                       (dir / "second").string() + " > /dev/null") == 0);
+    const auto first = nlohmann::json::parse(slurp(dir / "first" / "summary.json"));
+    const auto second = nlohmann::json::parse(slurp(dir / "second" / "summary.json"));
+    CHECK(second["from_packing"].get<bool>());
+    CHECK(second["particle_count"] == first["particle_count"]);
+    // Same spheres, same punch: the same fill density to round-off of the CSV (17 digits).
+    CHECK(second["initial_density"].get<double>() == Approx(first["initial_density"].get<double>()).epsilon(1e-12));
+    fs::remove_all(dir);
+}
+
 TEST_CASE("the [dem] section is read with ranges and names the file and line", "[dem][io]") {
     using namespace granpress;
     const std::string base = "[die]\ndiameter = \"4 mm\"\nparticle_count = 10\n[protocol]\ntarget_pressure = \"1 MPa\"\n";
