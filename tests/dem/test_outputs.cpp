@@ -12,7 +12,7 @@
 namespace fs = std::filesystem;
 using namespace granpress;
 
-TEST_CASE("a packing written as CSV reads back to the same doubles; the LAMMPS file lists every sphere", "[dem][io]") {
+TEST_CASE("a packing written as CSV reads back to the same doubles, and the LAMMPS file lists every sphere", "[dem][io]") {
     std::vector<dem::SphereSpec> bed{{{1e-4, -2e-4, 3.3e-4}, 1.234567890123e-4}, {{0.1 / 3.0, 0.0, 1e-3}, 2.5e-4}};
     const fs::path dir = fs::temp_directory_path() / ("granpress-packing-" + std::to_string(::getpid()));
     fs::create_directories(dir);

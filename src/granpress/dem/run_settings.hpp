@@ -12,7 +12,7 @@ struct FillSettings {
     double insertion_fraction = 0.2;   // solid fraction of the tall column the spheres are dropped into
     double damping_ratio = 0.3;        // ζ of the normal damping while settling
     double kinetic_ratio = 1e-4;       // settled when translational KE / Σ m g d falls below this
-    double time_step_factor = 0.06;    // of the Rayleigh time: impacts of small on large spheres bind it
+    double time_step_factor = 0.04;    // of the Rayleigh time: impacts of small on large spheres bind it
     double max_time = 2.0;             // s of settling before giving up (NumericalError)
 };
 
