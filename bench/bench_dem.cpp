@@ -31,6 +31,7 @@ namespace {
 constexpr double die_radius = 5e-3;
 constexpr long granules = 5000;
 constexpr double scaling = 1e4;
+double granpress_one_thread_rate = 0.0;  // particle-steps/s, for the ratio to LAMMPS
 
 const Material& material() {
     static const Material m = [] {
@@ -89,10 +90,14 @@ void BM_dem_reference_bed(benchmark::State& state) {
     Simulation sim = reference_bed();
     const long evaluations0 = sim.contact_evaluations();
     long steps = 0;
+    const auto t0 = std::chrono::steady_clock::now();
     for (auto _ : state) {
         sim.step();
         ++steps;
     }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (threads == 1 && elapsed > 0.0)
+        granpress_one_thread_rate = static_cast<double>(sim.particles().size()) * static_cast<double>(steps) / elapsed;
     const double n = static_cast<double>(sim.particles().size());
     state.counters["particle_steps_per_s"] = benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
     state.counters["contact_evals_per_s"] =
@@ -143,6 +148,7 @@ void BM_lammps_reference_bed(benchmark::State& state) {
         fmt::arg("E", m.young_modulus), fmt::arg("nu", m.poisson_ratio), fmt::arg("mu", m.sliding_friction),
         fmt::arg("wmu", m.wall_friction), fmt::arg("skin", bed.settings().skin), fmt::arg("rd", die_radius),
         fmt::arg("top", top), fmt::arg("dt", bed.settings().time_step), fmt::arg("steps", steps));
+    double last_seconds = 0.0;
     for (auto _ : state) {
         const auto t0 = std::chrono::steady_clock::now();
         const int rc = std::system(fmt::format("cd {} && OMP_NUM_THREADS=1 {} -in in.bench -log none -screen none",
@@ -153,9 +159,14 @@ void BM_lammps_reference_bed(benchmark::State& state) {
             break;
         }
         state.SetIterationTime(seconds);
+        last_seconds = seconds;
     }
     state.counters["particle_steps_per_s"] =
         benchmark::Counter(static_cast<double>(spheres.size() * steps), benchmark::Counter::kIsIterationInvariantRate);
+    // Throughput ratio granpress (1 thread) / LAMMPS (1 process), from the last LAMMPS iteration.
+    if (last_seconds > 0.0 && granpress_one_thread_rate > 0.0)
+        state.counters["granpress_over_lammps"] =
+            granpress_one_thread_rate / (static_cast<double>(spheres.size() * steps) / last_seconds);
 }
 BENCHMARK(BM_lammps_reference_bed)->Arg(2000)->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 
