@@ -21,7 +21,7 @@ TEST_CASE("restitution follows Thornton's formula from vy to 50 vy", "[dem][coll
     for (bool wall : {false, true}) {
         const auto pair = pair_for(m, radius, wall);
         const double vy = dem::impact_theory(pair, NormalModel::thornton_ning_capped, 1.0).yield_velocity;
-        for (double ratio : {1.0, 1.5, 2.0, 5.0, 10.0, 20.0, 35.0, 50.0}) {
+        for (double ratio : {1.0, 1.0 + 1e-9, 1.0001, 1.01, 1.5, 2.0, 5.0, 10.0, 20.0, 35.0, 50.0}) {
             dem::CollisionSpec spec{radius, ratio * vy, wall, NormalModel::thornton_ning_capped, 4000};
             const dem::CollisionResult r = dem::simulate_collision(m, spec);
             const dem::ImpactTheory t = dem::impact_theory(pair, spec.model, spec.speed);

@@ -46,15 +46,21 @@ ImpactTheory impact_theory(const contact::PairProperties& pair, NormalModel mode
         out.max_overlap = dm_uncapped;
         // Duration: elastic loading to δy (quadrature of dt = dδ/v, smooth since v > vy there),
         // the harmonic plastic quarter, and half a Hertz impact on the unloading branch of radius Rp.
-        const int n = 4000;  // Simpson, even
-        const double c = (2.0 / m) * (8.0 / 15.0) * E * std::sqrt(R);
-        auto inverse_speed = [&](double d) { return 1.0 / std::sqrt(speed * speed - c * std::pow(d, 2.5)); };
+        // t1 = (δy/v) ∫0^1 du / √(1 − r² u^{5/2}); with u = 1 − s² the integrand stays finite even
+        // as v → vy (where it has a 1/√ singularity at u = 1): Simpson on s.
+        const int n = 4000;  // even
+        const double r2 = (out.yield_velocity / speed) * (out.yield_velocity / speed);
+        auto integrand = [&](double s) {
+            const double u = 1.0 - s * s;
+            const double d = 1.0 - r2 * std::pow(u, 2.5);
+            return s > 0.0 ? 2.0 * s / std::sqrt(d) : 0.0;
+        };
         double t1 = 0.0;
         for (int k = 0; k <= n; ++k) {
             const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
-            t1 += w * inverse_speed(dy * k / n);
+            t1 += w * integrand(static_cast<double>(k) / n);
         }
-        t1 *= dy / n / 3.0;
+        t1 *= (dy / speed) / (3.0 * n);
         const double phase = std::atan2(u0, w0 / omega);
         const double t2 = (0.5 * std::numbers::pi - phase) / omega;
         const contact::UnloadingBranch b = contact::unloading_branch(law, out.max_overlap);
