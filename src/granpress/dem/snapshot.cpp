@@ -128,7 +128,7 @@ NeighbourCount neighbour_count(const Particles& p, const DieWalls& walls, const 
     const double ratio_max = *std::max_element(ratios.begin(), ratios.end());
     std::vector<char> interior(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
-        const double margin = 4.0 * r_max;
+        const double margin = 2.0 * r_max;  // one largest diameter: the layer the walls order
         const double r = std::hypot(p.position[i].x, p.position[i].y);
         interior[i] = r < walls.die_radius - margin && p.position[i].z > walls.lower_z + margin &&
                       p.position[i].z < walls.upper_z - margin;

@@ -43,7 +43,7 @@ struct ContactRecord {
 std::vector<ContactRecord> contact_records(const Simulation& sim, const ReferenceBed& reference);
 
 // N(r): mean number of neighbours per sphere with centre distance ≤ ratio · (R_i + R_j)
-// (r/2R for equal spheres), over all spheres and over those at least two largest diameters
+// (r/2R for equal spheres), over all spheres and over those at least one largest diameter
 // from every wall (the wall layers have fewer neighbours).
 struct NeighbourCount {
     std::vector<double> distance_ratio, all, interior;

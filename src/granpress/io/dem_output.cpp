@@ -71,7 +71,7 @@ nlohmann::json dem_summary(const dem::DieRunInput& in, const dem::DieRunResult& 
                          {"all", r.neighbours.all[k]},
                          {"interior", r.neighbours.interior[k]}});
     j["neighbour_count"] = {{"definition", "mean neighbours per sphere with centre distance <= (r/2R)(R_i + R_j), "
-                                           "filled bed; interior: spheres at least 2 largest diameters from every wall"},
+                                           "filled bed; interior: spheres at least one largest diameter from every wall"},
                             {"interior_particles", r.neighbours.interior_particles},
                             {"table", table}};
     j["fill"] = {{"settle_time_s", r.fill.settle_time},
