@@ -49,6 +49,9 @@ ScreenOutcome screen_formulation(const Formulation& formulation, const ScreenSet
     } catch (const NumericalError& e) {
         out = ScreenOutcome{};
         out.status = std::string("numerical failure: ") + e.what();
+    } catch (const std::exception& e) {  // runs on a worker thread: nothing may escape it
+        out = ScreenOutcome{};
+        out.status = std::string("internal error: ") + e.what();
     }
     return out;
 }

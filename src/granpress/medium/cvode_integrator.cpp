@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <limits>
 #include <vector>
 
@@ -54,8 +56,10 @@ struct CvodeIntegrator::Impl {
             pending = nullptr;
             std::rethrow_exception(e);
         }
+        // CVodeGetReturnFlagName returns a malloc'd string that the caller frees.
+        std::unique_ptr<char, decltype(&std::free)> flag_name(CVodeGetReturnFlagName(flag), &std::free);
         throw NumericalError(fmt::format("CVODE {} failed at stretch {:.10g} ({}): {}", call, time,
-                                         CVodeGetReturnFlagName(flag),
+                                         flag_name ? flag_name.get() : "?",
                                          last_error.empty() ? "no message" : last_error));
     }
     void check(const char* call, int flag) {
