@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The default test suite under AddressSanitizer + UndefinedBehaviorSanitizer, in build-asan/
-# (issue 7). About 8-15 minutes of build on 2 cores: not yet part of .ci/run.
+# (issue 7), also run by .ci/run: about 10 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
