@@ -2,6 +2,8 @@
 // unknown keys are caught at finish() with a "did you mean".
 #include <catch2/catch.hpp>
 
+#include "input_error_message.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -19,16 +21,9 @@ using granpress::io::Range;
 namespace dim = granpress::dim;
 
 namespace {
-// Runs `f` and returns the InputError message; fails the test when nothing is thrown.
 template <class F>
 std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    FAIL("no InputError thrown");
-    return "";
+    return granpress::test::input_error_message(std::forward<F>(f));
 }
 
 const char* const sample = R"(name = "sample"

@@ -2,6 +2,8 @@
 // input of issue 2 gets one message naming the file, the line, the key and the allowed range.
 #include <catch2/catch.hpp>
 
+#include "input_error_message.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -75,13 +77,7 @@ std::string error_of(const std::string& text) {
 
 template <class F>
 std::string error_of_call(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    FAIL("no InputError thrown");
-    return "";
+    return granpress::test::input_error_message(std::forward<F>(f));
 }
 
 std::string shipped(const std::string& name) {

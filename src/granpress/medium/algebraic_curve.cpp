@@ -12,6 +12,25 @@
 
 namespace granpress::medium {
 
+CurvePoint curve_point(Phase phase, double stretch, double initial_density, const BedStress& bed,
+                       const PunchPressures& punch) {
+    CurvePoint out;
+    out.phase = phase;
+    out.stretch = stretch;
+    out.relative_density = initial_density / stretch;
+    out.axial_pressure = bed.axial;
+    out.radial_pressure = bed.radial;
+    out.upper_punch_pressure = punch.upper;
+    out.lower_punch_pressure = punch.lower;
+    out.coordination_number = bed.coordination;
+    out.fraction_elastic = bed.fraction_elastic;
+    out.fraction_plastic = bed.fraction_plastic;
+    out.fraction_unloading = bed.fraction_unloading;
+    out.fraction_capped = bed.fraction_capped;
+    out.fraction_separated = bed.fraction_separated;
+    return out;
+}
+
 BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch) {
     BedStress b;
     for (const Cohort& c : model.cohorts) {
@@ -40,21 +59,7 @@ struct Evaluator {
     CurvePoint point(Phase phase, double stretch, double min_stretch) const {
         const BedStress b = frictionless_bed(model, stretch, min_stretch);
         const PunchPressures p = punch_pressures(die, stretch, b.axial, b.radial, phase != Phase::unload);
-        CurvePoint out;
-        out.phase = phase;
-        out.stretch = stretch;
-        out.relative_density = model.settings.initial_density / stretch;
-        out.axial_pressure = b.axial;
-        out.radial_pressure = b.radial;
-        out.upper_punch_pressure = p.upper;
-        out.lower_punch_pressure = p.lower;
-        out.coordination_number = b.coordination;
-        out.fraction_elastic = b.fraction_elastic;
-        out.fraction_plastic = b.fraction_plastic;
-        out.fraction_unloading = b.fraction_unloading;
-        out.fraction_capped = b.fraction_capped;
-        out.fraction_separated = b.fraction_separated;
-        return out;
+        return curve_point(phase, stretch, model.settings.initial_density, b, p);
     }
 };
 

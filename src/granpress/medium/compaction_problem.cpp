@@ -151,21 +151,9 @@ CurvePoint CompactionProblem::point(double stretch, const double* y) const {
     double sliding = 0.0;
     const BedStress b = bed(stretch, y, sliding);
     const PunchPressures punch = punch_pressures(die_, stretch, b.axial, b.radial, direction_ < 0.0);
-    CurvePoint out;
-    out.phase = phase_;
-    out.stretch = stretch;
-    out.relative_density = model_.settings.initial_density / stretch;
-    out.axial_pressure = b.axial;
-    out.radial_pressure = b.radial;
-    out.upper_punch_pressure = punch.upper;
-    out.lower_punch_pressure = punch.lower;
+    CurvePoint out = curve_point(phase_, stretch, model_.settings.initial_density, b, punch);
     out.coordination_number =
         closure_coordination(model_, b.coordination, model_.settings.initial_density / std::min(min_stretch_, stretch));
-    out.fraction_elastic = b.fraction_elastic;
-    out.fraction_plastic = b.fraction_plastic;
-    out.fraction_unloading = b.fraction_unloading;
-    out.fraction_capped = b.fraction_capped;
-    out.fraction_separated = b.fraction_separated;
     out.fraction_sliding = sliding;
     out.punch_work = y[0];
     return out;

@@ -84,6 +84,11 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request);
 
 // The frictionless bed at stretch λ after the stretch had fallen to min_stretch (≤ λ).
 struct BedStress;
+
+// The output point of a bed state: stress and regime shares from the medium, punch pressures
+// from the die column. Every solver builds its points here.
+CurvePoint curve_point(Phase phase, double stretch, double initial_density, const BedStress& bed,
+                       const PunchPressures& punch);
 BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch);
 
 // The stretch where frictionless loading from `start_stretch` reaches the request's target (the
