@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The seed paper's study, reproduced (issue 5): DEM and the effective medium on the same bed, the
-# original Thornton–Ning law against the capped one, load and unload. Writes docs/validation.md
-# and its figures in docs/validation/.
+# original Thornton–Ning law against the capped one, load and unload. Writes docs/validation-NAME.md
+# and its figures in docs/validation/NAME/ (NAME: the scenario card's file name).
 #   bash scripts/validation.sh [SCENARIO]   (default models/scenarios/die-reference.toml: ~5,000
 #                                            granules, tens of minutes of DEM on 2 cores)
 set -euo pipefail
@@ -9,8 +9,11 @@ cd "$(dirname "$0")/.."
 scenario=${1:-models/scenarios/die-reference.toml}
 material=models/materials/mcc-granules.toml
 bash scripts/build.sh --target granpress
-work=out/validation
-mkdir -p "$work" docs/validation
+name=$(basename "$scenario" .toml)
+work=out/validation/$name
+figures=docs/validation/$name
+report=docs/validation-$name.md
+mkdir -p "$work" "$figures"
 # The original law never reaches the target pressure (the bed would pass D = 2 first): it is
 # loaded to D = 1.10 instead, past what a real compact allows, which is the seed paper's point.
 original="$work/scenario-original-law.toml"
@@ -26,10 +29,10 @@ for law in thornton-ning-capped thornton-ning; do
   ./build/granpress compare --material "$material" --scenario "$card" --dem-run "$work/dem-$law" \
     --start-density 0.64 --out-dir "$work/compare-$law-from-0.64"
   for f in pressure coordination; do
-    cp "$work/compare-$law/$f.png" "docs/validation/$f-$law.png"
-    cp "$work/compare-$law-from-0.64/$f.png" "docs/validation/$f-$law-from-0.64.png"
+    cp "$work/compare-$law/$f.png" "$figures/$f-$law.png"
+    cp "$work/compare-$law-from-0.64/$f.png" "$figures/$f-$law-from-0.64.png"
   done
 done
-python3 scripts/validation_report.py "$work" "$scenario" > docs/validation.md.tmp
-mv docs/validation.md.tmp docs/validation.md
-echo "wrote docs/validation.md"
+python3 scripts/validation_report.py "$work" "$scenario" "validation/$name" > "$report.tmp"
+mv "$report.tmp" "$report"
+echo "wrote $report"

@@ -3,7 +3,7 @@ import csv
 import json
 import sys
 
-work, scenario = sys.argv[1], sys.argv[2]
+work, scenario, figures = sys.argv[1], sys.argv[2], sys.argv[3]
 laws = ["thornton-ning-capped", "thornton-ning"]
 
 
@@ -32,9 +32,9 @@ for law in laws:
 print("\n## 2. Pressure against density, and the stages\n")
 for law in laws:
     print(f"### {law}\n")
-    print(f"![pressure, medium from the DEM fill](validation/pressure-{law}.png)\n")
-    print(f"![pressure, medium from D = 0.64](validation/pressure-{law}-from-0.64.png)\n")
-    print(f"![coordination](validation/coordination-{law}-from-0.64.png)\n")
+    print(f"![pressure, medium from the DEM fill]({figures}/pressure-{law}.png)\n")
+    print(f"![pressure, medium from D = 0.64]({figures}/pressure-{law}-from-0.64.png)\n")
+    print(f"![coordination]({figures}/coordination-{law}-from-0.64.png)\n")
     rows = list(csv.DictReader(open(f"{work}/dem-{law}/curve.csv")))
     loading = [r for r in rows if r["phase"] == "loading"]
     for target in (0.64, 0.70, 0.80, 0.90, 0.95):
