@@ -24,6 +24,7 @@
 namespace granpress::cli::commands {
 
 void run_dem(const DemOptions& o) {
+    install_interrupt_handlers();
     const auto t0 = std::chrono::steady_clock::now();
     const io::MaterialCard card = io::load_material_card(o.material);
     const io::ScenarioCard scenario = io::load_scenario_card(o.scenario);

@@ -8,14 +8,14 @@
 
 #include "granpress/cli/common.hpp"
 #include "granpress/core/error.hpp"
-#include "granpress/core/interrupt.hpp"
+#include "granpress/core/memory_budget.hpp"
 
 int main(int argc, char** argv) {
     using namespace granpress;
     CLI::App app{"granpress " GRANPRESS_VERSION
                  ": pressure–density curves of granule beds in a die (effective medium and DEM)"};
     app.require_subcommand(1);
-    install_interrupt_handlers();
+    set_memory_budget(available_memory_bytes());
     app.set_version_flag("--version", GRANPRESS_VERSION);
     cli::commands::add_contact(app);
     cli::commands::add_curve(app);

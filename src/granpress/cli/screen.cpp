@@ -183,6 +183,7 @@ std::string markdown_of(const io::CsvTable& table) {
 }
 
 void run(const ScreenOptions& o) {
+    install_interrupt_handlers();
     const io::ScreenCard grid = io::load_screen_card(o.grid);  // a wrong grid is rejected whole, here
     const analysis::ScreenSetup setup = setup_from(grid, o);
     const std::size_t n = grid.rows.size();

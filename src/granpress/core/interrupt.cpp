@@ -1,6 +1,8 @@
 #include "granpress/core/interrupt.hpp"
 
 #include <atomic>
+#include <unistd.h>
+
 #include <csignal>
 
 namespace granpress {
@@ -8,7 +10,11 @@ namespace {
 std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
 
-void on_signal(int) { interrupted.store(true, std::memory_order_relaxed); }
+// The first signal asks the job to stop at its next safe point; a second one (the job is stuck,
+// or the user insists) ends the process at once, as the default action would.
+void on_signal(int) {
+    if (interrupted.exchange(true, std::memory_order_relaxed)) _exit(130);
+}
 }  // namespace
 
 void install_interrupt_handlers() {

@@ -9,6 +9,9 @@
 #include <fmt/format.h>
 
 #include "granpress/core/error.hpp"
+#include "granpress/core/memory_budget.hpp"
+#include "granpress/dem/bed_health.hpp"
+#include "granpress/dem/memory_estimate.hpp"
 #include "granpress/dem/time_step.hpp"
 
 namespace granpress::dem {
@@ -47,12 +50,16 @@ DieRunResult run_die_compaction(const DieRunInput& in, const DieObservers& obs) 
 
     Particles particles;
     if (in.packing) {
+        require_memory(estimated_memory_bytes(static_cast<long>(in.packing->size())),
+                       fmt::format("a DEM bed of {} granules", in.packing->size()), "use a smaller packing");
         for (const auto& s : *in.packing) particles.add(s.position, s.radius, density);
         out.from_packing = true;
     } else {
         std::mt19937_64 rng(rs.seed);
         const long count = in.fill.particle_count ? *in.fill.particle_count
                                                   : count_for_height(in.material, die_radius, in.fill.fill_height.value_or(0.0));
+        require_memory(estimated_memory_bytes(count), fmt::format("a DEM bed of {} granules", count),
+                       "reduce [die] particle_count (or fill_height)");
         particles = insert_spheres(in.material, die_radius, count, density, rs.fill.insertion_fraction, rng);
     }
     out.particle_count = static_cast<long>(particles.size());
@@ -114,7 +121,14 @@ DieRunResult run_die_compaction(const DieRunInput& in, const DieObservers& obs) 
     out.min_stable_time_step = sim.stable_time_step();
     std::vector<CurveRow> loading_rows;
 
+    // A kinetic energy below a thousandth of lifting the bed by one granule is noise, not a blow-up.
+    double energy_floor = 0.0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        energy_floor += 1e-3 * sim.particles().mass[i] *
+                        (rs.gravity * 2.0 * sim.particles().radius[i] + protocol.punch_speed * protocol.punch_speed);
     auto row_of = [&](const std::string& phase) {
+        check_bed_health(sim, energy_at_start + (sim.punch_work() - work_at_start) +
+                                  (gravity_energy_at_start - sim.gravitational_energy()), energy_floor);
         CurveRow row;
         row.bed = measure_bed(sim);
         row.phase = phase;

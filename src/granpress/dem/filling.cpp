@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "granpress/core/error.hpp"
+#include "granpress/dem/bed_health.hpp"
 
 namespace granpress::dem {
 
@@ -91,10 +92,16 @@ FillResult settle(Simulation& sim, const FillSettings& fill, double gravity, con
     const double fall_time = std::sqrt(2.0 * top / gravity);
     const double t0 = sim.time();
     const long check = 50;
+    // The bed falls from rest: it can only have what gravity gave it (plus the springs' start).
+    const double energy_at_start = sim.kinetic_energy() + sim.elastic_energy(), height_energy = sim.gravitational_energy();
+    double energy_floor = 0.0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        energy_floor += 1e-3 * sim.particles().mass[i] * gravity * 2.0 * sim.particles().radius[i];
     for (;;) {
         sim.step();
         ++out.steps;
         if (out.steps % check) continue;
+        check_bed_health(sim, energy_at_start + height_energy - sim.gravitational_energy(), energy_floor);
         const double elapsed = sim.time() - t0;
         out.kinetic_ratio = kinetic_ratio(sim, gravity);
         if (on_check) on_check(out.kinetic_ratio);

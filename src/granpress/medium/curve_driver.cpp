@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "granpress/core/error.hpp"
+#include "granpress/core/memory_budget.hpp"
 #include "granpress/material/process.hpp"
 #include "granpress/medium/compaction_problem.hpp"
 #include "granpress/medium/cvode_integrator.hpp"
@@ -153,6 +154,9 @@ PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrat
     while (!nodes.empty() && (direction < 0.0 ? nodes.back() <= limit : nodes.back() >= limit)) nodes.pop_back();
     nodes.push_back(limit);
     const std::size_t cohorts = problem.cohort_count(), count = nodes.size();
+    require_memory(static_cast<double>(count) * static_cast<double>(cohorts) * (sizeof(double) + sizeof(TangentialMode)),
+                   fmt::format("the cohort-by-cohort pass ({} cohorts x {} scan nodes)", cohorts, count),
+                   "reduce the node counts or --points");
     std::vector<double> values(count * cohorts, 0.0);
     std::vector<TangentialMode> modes(count * cohorts);
     const std::vector<TangentialMode> start_modes = problem.modes();

@@ -8,6 +8,7 @@
 #include <gsl/gsl_integration.h>
 
 #include "granpress/core/error.hpp"
+#include "granpress/core/memory_budget.hpp"
 #include "granpress/medium/kinematics.hpp"
 #include "granpress/medium/size_classes.hpp"
 
@@ -126,6 +127,15 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
     std::vector<double> c, wc;
     gauss_legendre(settings.orientation_nodes, 0.0, 1.0, c, wc);  // ⟨·⟩ over c uniform on [0, 1]
     const auto gaps = closure_nodes(m.settings);
+    // Per cohort: the cohort, its normal history, its state in the integrators (CVODE keeps a
+    // dozen vectors of the state size, Odeint's dense Dormand–Prince as many), its two root
+    // functions and the output peaks: 512 bytes bounds it.
+    const double cohort_count = static_cast<double>(m.pairs.size() * gaps.size() * c.size());
+    require_memory(512.0 * cohort_count,
+                   fmt::format("an effective medium of {:.3g} cohorts ({} class pairs x {} gap nodes x {} orientation "
+                               "nodes)", cohort_count, m.pairs.size(), gaps.size(), c.size()),
+                   "reduce size_classes, gap_nodes or orientation_nodes");
+    m.cohorts.reserve(static_cast<std::size_t>(cohort_count));
     for (int p = 0; p < static_cast<int>(m.pairs.size()); ++p) {
         const PairType& pair = m.pairs[static_cast<std::size_t>(p)];
         for (const GapNode& g : gaps) {

@@ -1,0 +1,15 @@
+#pragma once
+// Checks of a DEM state that no valid run can fail (issue 7): every particle finite, no contact
+// overlapping by more than the smaller radius, and no more kinetic energy than the work put into
+// the bed. A run that fails one has diverged: it stops with NumericalError (exit 3) naming the
+// step, the particle and what to change, before any row of the broken state is written.
+#include "granpress/dem/simulation.hpp"
+
+namespace granpress::dem {
+
+// `energy_supplied`: kinetic + elastic energy at the start plus the work of the punch and of
+// gravity since, J. `energy_floor`: a kinetic energy too small to mean anything, J (the bed's
+// weight times a granule diameter, say), so that a bed at rest with nothing supplied passes.
+void check_bed_health(const Simulation& sim, double energy_supplied, double energy_floor);
+
+}  // namespace granpress::dem

@@ -1,0 +1,29 @@
+#include "granpress/dem/memory_estimate.hpp"
+
+#include <cstdint>
+
+#include "granpress/dem/simulation.hpp"
+
+namespace granpress::dem {
+
+double estimated_memory_bytes(long particle_count) {
+    // Dense random packings have ≈ 6 contacts per granule; with the Verlet skin the candidate
+    // list holds a few more. 8 candidate pairs (16 partners) per granule bounds it.
+    constexpr double pairs_per_particle = 8.0;
+    // std::vector grows by doubling: a store may hold up to twice what it uses.
+    constexpr double growth = 2.0;
+    constexpr double particle_bytes = 6 * sizeof(Vec3) + 4 * sizeof(double);  // fields + rebuild reference + stability
+    constexpr double wall_bytes =
+        wall_count * (sizeof(ContactHistory) + sizeof(Vec3) + 3 * sizeof(double) + sizeof(contact::Regime));
+    constexpr double pair_bytes = 2 * sizeof(std::uint32_t) + sizeof(ContactHistory) + 3 * sizeof(Vec3) +
+                                  4 * sizeof(double) + sizeof(contact::Regime) + 2 * sizeof(std::uint32_t);
+    // The neighbour search's temporaries (pair list, cell of each granule, members) and the
+    // copies a run keeps (the filled bed and the reference positions of the contacts' output).
+    constexpr double rebuild_bytes = pairs_per_particle * 2 * sizeof(std::uint32_t) + sizeof(long) + sizeof(std::uint32_t);
+    constexpr double copies_bytes = 2 * sizeof(Vec3) + 2 * sizeof(double);
+    const double per_particle = particle_bytes + wall_bytes + copies_bytes +
+                                growth * (pairs_per_particle * pair_bytes + sizeof(std::uint32_t) + rebuild_bytes);
+    return per_particle * static_cast<double>(particle_count);
+}
+
+}  // namespace granpress::dem

@@ -1,0 +1,85 @@
+// A diverged DEM state is caught, never sampled as if valid (issue 7): non-finite particles,
+// spheres through each other, kinetic energy from nowhere — each provoked here.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "granpress/core/error.hpp"
+#include "granpress/dem/bed_health.hpp"
+#include "granpress/dem/time_step.hpp"
+#include "test_material.hpp"
+
+using namespace granpress;
+using namespace granpress::dem;
+
+namespace {
+constexpr double radius = 100e-6;
+
+// Two equal spheres on the x axis, `distance` apart (centres), free of walls and gravity.
+Simulation pair_at(double distance, double time_step_factor = 0.05, bool check_stability = true) {
+    Particles p;
+    p.add({0.0, 0.0, 0.0}, radius, test::mcc().true_density);
+    p.add({distance, 0.0, 0.0}, radius, test::mcc().true_density);
+    EngineSettings es;
+    es.time_step = time_step_factor * rayleigh_time(test::mcc(), radius, 1.0);
+    es.gravity = {};
+    es.skin = 0.2 * radius;
+    es.check_stability = check_stability;
+    DieWalls walls;
+    walls.enabled = {false, false, false};
+    walls.die_radius = 1.0;
+    return Simulation(test::mcc(), es, walls, p);
+}
+
+std::string failure(const Simulation& sim, double supplied) {
+    try {
+        check_bed_health(sim, supplied, 0.0);
+    } catch (const NumericalError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST_CASE("bed health: a valid state passes", "[dem][health]") {
+    const Simulation sim = pair_at(2.0 * radius * (1.0 - 1e-3));
+    CHECK(failure(sim, sim.elastic_energy()).empty());
+}
+
+TEST_CASE("bed health: a non-finite particle is named with its field", "[dem][health]") {
+    Simulation sim = pair_at(2.5 * radius);
+    sim.particles().velocity[1].y = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THAT(failure(sim, 1.0), Catch::StartsWith("diverged at step 0") && Catch::Contains("particle 1 has a non-finite velocity"));
+    sim.particles().velocity[1].y = 0.0;
+    sim.particles().position[0].z = std::numeric_limits<double>::infinity();
+    CHECK_THAT(failure(sim, 1.0), Catch::Contains("particle 0 has a non-finite position"));
+}
+
+TEST_CASE("bed health: spheres overlapping by more than a radius are caught", "[dem][health]") {
+    const Simulation sim = pair_at(0.9 * radius, 0.05, false);
+    CHECK_THAT(failure(sim, 1e30), Catch::Contains("particles 0 and 1 overlap by 0.00011 m, more than the smaller radius 0.0001 m"));
+}
+
+TEST_CASE("bed health: kinetic energy beyond twice the energy supplied is caught", "[dem][health]") {
+    Simulation sim = pair_at(2.5 * radius);
+    sim.particles().velocity[0].x = 1.0;
+    const double kinetic = sim.kinetic_energy();
+    CHECK(failure(sim, 0.51 * kinetic).empty());
+    CHECK_THAT(failure(sim, 0.49 * kinetic), Catch::Contains("the integration creates energy"));
+}
+
+TEST_CASE("bed health: an integration far past its stability bound is stopped as diverged", "[dem][health]") {
+    // A head-on collision with a step of 50 Rayleigh times (the engine uses 0.02) and the per-step bound off: the
+    // spheres either pass through each other or fly apart with energy they were never given.
+    Simulation sim = pair_at(2.0 * radius * 1.01, 50.0, false);
+    sim.particles().velocity[0].x = 0.5;
+    sim.particles().velocity[1].x = -0.5;
+    const double supplied = sim.kinetic_energy();
+    std::string message;
+    for (int s = 0; s < 2000 && message.empty(); ++s) {
+        sim.step();
+        message = failure(sim, supplied);
+    }
+    CHECK_THAT(message, Catch::StartsWith("diverged at step"));
+}
