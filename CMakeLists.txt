@@ -89,6 +89,15 @@ include(Catch)
 catch_discover_tests(granpress_tests TEST_SPEC "~[slow]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 catch_discover_tests(granpress_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: "
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES LABELS slow)
+# The DEM snapshots read by VTK itself (Debian's python3-vtk9: the system Python, not a venv's);
+# skipped, not failed, where it is absent.
+find_program(GRANPRESS_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GRANPRESS_SYSTEM_PYTHON)
+  add_test(NAME "VTU snapshots load in VTK (optional: python3-vtk9)"
+    COMMAND ${GRANPRESS_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/io/vtu_load_test.py $<TARGET_FILE:granpress>
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties("VTU snapshots load in VTK (optional: python3-vtk9)" PROPERTIES SKIP_RETURN_CODE 77 LABELS optional)
+endif()
 
 if(GRANPRESS_BENCH)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
