@@ -111,12 +111,19 @@ endif()
 
 # Fuzz targets (issue 7): configure a separate build with clang and -DGRANPRESS_FUZZ=ON.
 if(GRANPRESS_FUZZ)
+  # Only the input readers the targets exercise: a fraction of the library to compile in CI.
+  set(input_sources core/quantity.cpp core/memory_budget.cpp material/size_distribution.cpp io/card.cpp
+    io/csv.cpp io/atomic_file.cpp io/material_card.cpp io/scenario_card.cpp io/medium_card.cpp io/packing.cpp)
+  list(TRANSFORM input_sources PREPEND ${CMAKE_SOURCE_DIR}/src/granpress/)
+  add_library(granpress_inputs STATIC ${input_sources})
+  target_include_directories(granpress_inputs PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(granpress_inputs PUBLIC Eigen3::Eigen Boost::headers tomlplusplus::tomlplusplus fmt::fmt)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz/*.cpp)
   foreach(source IN LISTS fuzz_sources)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${name} PRIVATE granpress_lib)
+    target_link_libraries(${name} PRIVATE granpress_inputs)
   endforeach()
 endif()
