@@ -13,7 +13,7 @@
 using namespace granpress;
 using namespace granpress::test;
 
-TEST_CASE("compare runs DEM and the medium from the same state; outputs read back", "[cli][compare]") {
+TEST_CASE("compare runs DEM and the medium from the same state, outputs read back", "[cli][compare]") {
     Scratch scratch("compare");
     const auto out = scratch.dir / "out";
     Run r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml "
@@ -71,6 +71,22 @@ TEST_CASE("compare runs DEM and the medium from the same state; outputs read bac
                       scratch);
     REQUIRE(r.exit_code == 0);
     CHECK(slurp(again / "compare.csv") == slurp(out / "compare.csv"));
+
+    // A closure from --calibrate replaces this run's own: the medium runs once, with the file's Z0 and slope.
+    const auto transfer = scratch.dir / "transfer";
+    r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml "
+                      "--dem-run " + quoted((out / "dem").string()) + " --closure-file " +
+                          quoted((out / "closure-linear.toml").string()) + " --out-dir " + quoted(transfer.string()),
+                      scratch);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto transferred = nlohmann::json::parse(slurp(transfer / "metrics.json"));
+    CHECK(transferred["closure_source"] == (out / "closure-linear.toml").string());
+    CHECK(transferred["closures"].size() == 1);
+    CHECK(transferred["headline_closure"] == "linear");
+    const auto transfer_table = io::read_csv((transfer / "compare.csv").string());
+    CHECK(transfer_table.column("medium_linear_axial_pressure_Pa") >= 0);
+    CHECK(transfer_table.column("medium_shell_axial_pressure_Pa") < 0);
 
     r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml --dem-run " +
                           quoted(scratch.dir.string()) + " --out-dir " + quoted(again.string()),

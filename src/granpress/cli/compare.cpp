@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct CompareOptions {
-    std::string material, scenario, dem_run, out_dir, integrator = "cvode";
+    std::string material, scenario, dem_run, out_dir, closure_file, integrator = "cvode";
     int threads = 0;
     bool calibrate = false;
     std::optional<double> start_density;
@@ -94,6 +94,9 @@ struct MediumRun {
     analysis::Branch loading;
     double solve_seconds = 0.0;
 };
+
+// compare.csv names the medium's columns medium_linear_* and medium_shell_*.
+std::string column_prefix(const MediumRun& r) { return r.closure == "linear" ? "linear" : "shell"; }
 
 json errors_json(const std::vector<analysis::RangeError>& errors) {
     json rms, max, points;
@@ -180,6 +183,16 @@ void run(const CompareOptions& o) {
         o.integrator == "odeint" ? medium::IntegratorKind::odeint : medium::IntegratorKind::cvode;
     std::vector<MediumRun> runs{{"linear", linear, {}, {}, 0.0}};
     if (!o.start_density) runs.push_back({"neighbour-shell", shell, {}, {}, 0.0});
+    if (!o.closure_file.empty()) {
+        // A closure calibrated on another bed (compare --calibrate there): only the state of this
+        // bed (D0, its die and size distribution) comes from this run, the contacts from the file.
+        if (o.start_density) throw InputError("option --closure-file: give it without --start-density");
+        medium::MediumSettings calibrated = base;
+        io::read_closure_file(o.closure_file, calibrated);
+        calibrated.initial_density = d0;
+        const bool is_linear = calibrated.closure.kind == medium::ClosureKind::linear;
+        runs = {{is_linear ? "linear" : "neighbour-shell", calibrated, {}, {}, 0.0}};
+    }
     for (MediumRun& r : runs) {
         const auto model = medium::build_medium_model(card.material, r.settings);
         const auto start = std::chrono::steady_clock::now();
@@ -203,7 +216,7 @@ void run(const CompareOptions& o) {
     for (const auto& r : runs)
         for (const char* q : {"axial_pressure_Pa", "radial_pressure_Pa", "coordination_number", "fraction_plastic",
                               "fraction_capped", "axial_relative_difference", "radial_relative_difference"})
-            table.header.push_back(fmt::format("medium_{}_{}", r.closure == "linear" ? "linear" : "shell", q));
+            table.header.push_back(fmt::format("medium_{}_{}", column_prefix(r), q));
     const auto dem_axial = sample(dem_load, dem_load.axial), dem_radial = sample(dem_load, dem_load.radial),
                dem_z = sample(dem_load, dem_load.coordination), dem_plastic = sample(dem_load, dem_load.plastic),
                dem_capped = sample(dem_load, dem_load.capped);
@@ -296,6 +309,7 @@ void run(const CompareOptions& o) {
     metrics["headline_closure"] = headline;
     for (const char* q : {"axial_pressure", "radial_pressure", "coordination_number"}) metrics[q] = metrics["closures"][headline][q];
     metrics["medium_start_density"] = start_density;
+    metrics["closure_source"] = o.closure_file.empty() ? json("this DEM run") : json(o.closure_file);
     io::write_file_atomically((fs::path(o.out_dir) / "metrics.json").string(), metrics.dump(2) + "\n");
 
     if (o.calibrate) {
@@ -307,20 +321,29 @@ void run(const CompareOptions& o) {
         io::write_csv((fs::path(o.out_dir) / "neighbour_count.csv").string(), n);
         io::write_file_atomically(
             (fs::path(o.out_dir) / "closure.toml").string(),
-            fmt::format("# DEM-measured closure from {} (granpress compare --calibrate)\n"
-                        "# linear alternative: closure = \"linear\", initial_coordination = {:.6g}, coordination_slope = {:.6g}\n"
+            fmt::format("# DEM-measured closure from {} (granpress compare --calibrate): N(r) of the filled bed\n"
                         "[medium]\ninitial_density = {:.6g}\nclosure = \"neighbour-shell\"\nneighbour_shell_table = "
                         "\"neighbour_count.csv\"\n",
-                        dem_dir, z0, std::max(0.0, dem_slope), d0));
+                        dem_dir, d0));
+        io::write_file_atomically(
+            (fs::path(o.out_dir) / "closure-linear.toml").string(),
+            fmt::format("# DEM-measured closure from {} (granpress compare --calibrate): Z0 of the filled bed and\n"
+                        "# the DEM's dZ/dD on loading up to D = 0.85\n"
+                        "[medium]\ninitial_density = {:.6g}\nclosure = \"linear\"\ninitial_coordination = {:.6g}\n"
+                        "coordination_slope = {:.6g}\n",
+                        dem_dir, d0, z0, std::max(0.0, dem_slope)));
     }
 
     auto plot_closures = [&](const std::string& png, const std::string& title, const std::string& ylabel,
                              const std::string& quantity, double scale) {
         io::PlotSpec spec{(fs::path(o.out_dir) / png).string(), title, "relative density D", ylabel, {}, false};
         spec.series.push_back({compare_csv, "relative_density", "dem_" + quantity, "DEM", 1.0, scale, "", ""});
-        spec.series.push_back({compare_csv, "relative_density", "medium_linear_" + quantity, "medium, linear closure", 1.0, scale, "", ""});
-        if (runs.size() > 1)
-            spec.series.push_back({compare_csv, "relative_density", "medium_shell_" + quantity, "medium, DEM N(r)", 1.0, scale, "", ""});
+        const std::string source = o.closure_file.empty() ? "DEM" : "calibrated";
+        for (const auto& r : runs)
+            spec.series.push_back({compare_csv, "relative_density", fmt::format("medium_{}_{}", column_prefix(r), quantity),
+                                   r.closure == "linear" ? fmt::format("medium, {} linear Z(D)", source)
+                                                         : fmt::format("medium, {} N(r)", source),
+                                   1.0, scale, "", ""});
         io::plot_png(spec);
     };
     plot_closures("pressure.png", fmt::format("{}: upper-punch pressure, {}", card.material.name, model_name),
@@ -355,7 +378,11 @@ void add_compare(CLI::App& app) {
     sub->add_option("--threads", o->threads, "DEM threads (default: all)");
     sub->add_option("--start-density", o->start_density,
                     "start the medium from the DEM bed at this density (after rearrangement; linear closure only)");
-    sub->add_flag("--calibrate", o->calibrate, "write the DEM-measured closure (closure.toml + neighbour_count.csv)");
+    sub->add_flag("--calibrate", o->calibrate,
+                  "write the DEM-measured closures (closure.toml + neighbour_count.csv, closure-linear.toml)");
+    sub->add_option("--closure-file", o->closure_file,
+                    "run the medium with this closure (from --calibrate on another bed) instead of this run's")
+        ->check(CLI::ExistingFile);
     sub->callback([o] { run(*o); });
 }
 

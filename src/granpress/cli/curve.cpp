@@ -32,13 +32,7 @@ struct CurveOptions {
 medium::MediumSettings settings_from(const CurveOptions& o, const std::optional<io::ScenarioCard>& scenario) {
     medium::MediumSettings s;
     if (scenario && scenario->medium) io::read_medium_card(*scenario->medium, s);
-    if (!o.closure_file.empty()) {  // e.g. closure.toml of `granpress compare --calibrate`
-        const io::CardTable closure = io::load_card(o.closure_file);
-        const auto medium = closure.subtable("medium");
-        if (!medium) closure.fail("medium", "missing table [medium] (a closure file holds [medium] keys)");
-        io::read_medium_card(*medium, s);
-        closure.finish();
-    }
+    if (!o.closure_file.empty()) io::read_closure_file(o.closure_file, s);  // e.g. of `compare --calibrate`
     // A monodisperse bed has one sharp cap kink in cos θ0 instead of one per size pair: 32 nodes
     // change the pressure by ~0.55 % on doubling, 48 by ~0.3 % (tests/medium/test_convergence.cpp).
     const bool card_nodes = scenario && scenario->medium && scenario->medium->has("orientation_nodes");

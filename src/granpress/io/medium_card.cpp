@@ -18,6 +18,14 @@ void read_neighbour_table(const std::string& path, medium::ClosureSettings& clos
     closure.table_count = data.numbers("neighbour_count");
 }
 
+void read_closure_file(const std::string& path, medium::MediumSettings& settings) {
+    const CardTable closure = load_card(path);
+    const auto medium = closure.subtable("medium");
+    if (!medium) closure.fail("medium", "missing table [medium] (a closure file holds [medium] keys)");
+    read_medium_card(*medium, settings);
+    closure.finish();
+}
+
 void read_medium_card(const CardTable& medium, medium::MediumSettings& settings) {
     using medium::ClosureKind;
     settings.initial_density =

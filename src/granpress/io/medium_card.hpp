@@ -14,6 +14,10 @@ namespace granpress::io {
 // gap_nodes, size_classes, birth_density_limit.
 void read_medium_card(const CardTable& medium, medium::MediumSettings& settings);
 
+// A closure file: a card holding only a [medium] table (e.g. closure.toml or closure-linear.toml
+// of `granpress compare --calibrate`), read over `settings`.
+void read_closure_file(const std::string& path, medium::MediumSettings& settings);
+
 // The (r/2R, N) table of a neighbour-shell closure from a CSV file.
 void read_neighbour_table(const std::string& path, medium::ClosureSettings& closure);
 
