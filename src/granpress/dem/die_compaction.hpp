@@ -1,8 +1,9 @@
 #pragma once
 // A whole die-compaction run (DESIGN 1.7): fill (or take a given packing), load with the upper
 // punch at constant speed to the target pressure or density, dwell, unload until the upper-punch
-// pressure falls below 1e-4 of its peak (DESIGN 1.6). Observers receive curve rows and snapshots;
-// the run itself does no I/O.
+// pressure falls below 1e-4 of its peak (DESIGN 1.6). Observers receive curve rows, snapshots and
+// checkpoints (the whole state between two steps, from which the run can be taken up again with
+// the same arithmetic: die_run_state.hpp); the run itself does no I/O.
 #include <functional>
 #include <optional>
 #include <string>
@@ -21,6 +22,8 @@ struct SphereSpec {
     double radius = 0.0;
 };
 
+struct DieRunCheckpoint;  // die_run_state.hpp
+
 struct CurveRow {
     BedState bed;
     std::string phase;  // "loading", "dwell", "unloading"
@@ -36,6 +39,11 @@ struct DieObservers {
     std::function<void(double fraction, const BedState&)> on_progress;
     // Called while filling with the kinetic-energy ratio; may throw Interrupted.
     std::function<void(double kinetic_ratio)> on_fill_check;
+    // Asked between every two steps, filling included (cheap: a clock read); when it says yes,
+    // on_checkpoint gets the whole state there. on_checkpoint may throw Interrupted once it has
+    // saved the state (a signal: the run can be resumed from it).
+    std::function<bool()> checkpoint_due;
+    std::function<void(const DieRunCheckpoint&)> on_checkpoint;
 };
 
 struct DieRunInput {
@@ -77,5 +85,10 @@ struct DieRunResult {
 };
 
 DieRunResult run_die_compaction(const DieRunInput& input, const DieObservers& observers);
+// Continues a run from a checkpoint that on_checkpoint received; `input` must be the one that run
+// was started with. The rows, snapshots and checkpoints that follow are bitwise those the
+// uninterrupted run gives after that point; timings add up over the pieces.
+DieRunResult resume_die_compaction(const DieRunInput& input, const DieObservers& observers,
+                                   const DieRunCheckpoint& checkpoint);
 
 }  // namespace granpress::dem

@@ -81,31 +81,43 @@ double kinetic_ratio(const Simulation& sim, double gravity) {
     return scale > 0.0 ? kinetic / scale : 0.0;
 }
 
-FillResult settle(Simulation& sim, const FillSettings& fill, double gravity, const std::function<void(double)>& on_check) {
-    FillResult out;
+Settling begin_settling(const Simulation& sim, double gravity) {
+    Settling s;
     double top = 0.0;
     for (std::size_t i = 0; i < sim.particles().size(); ++i)
         top = std::max(top, sim.particles().position[i].z + sim.particles().radius[i]);
-    out.column_height = top;
+    s.result.column_height = top;
     // Nothing can be settled before the highest sphere could have fallen to the floor.
-    const double fall_time = std::sqrt(2.0 * top / gravity);
-    const double t0 = sim.time();
+    s.fall_time = std::sqrt(2.0 * top / gravity);
+    s.start_time = sim.time();
+    return s;
+}
+
+bool settle_step(Simulation& sim, Settling& s, const FillSettings& fill, double gravity,
+                 const std::function<void(double)>& on_check) {
     const long check = 50;
-    for (;;) {
-        sim.step();
-        ++out.steps;
-        if (out.steps % check) continue;
-        const double elapsed = sim.time() - t0;
-        out.kinetic_ratio = kinetic_ratio(sim, gravity);
-        if (on_check) on_check(out.kinetic_ratio);
-        if (elapsed > fall_time && out.kinetic_ratio < fill.kinetic_ratio) break;
-        if (elapsed > fill.max_time)
-            throw NumericalError(fmt::format("filling did not settle within {:.3g} s (kinetic-energy ratio {:.3g}, "
-                                             "wanted < {:.3g}): raise [dem] fill_damping_ratio or fill_max_time",
-                                             fill.max_time, out.kinetic_ratio, fill.kinetic_ratio));
+    FillResult& out = s.result;
+    sim.step();
+    ++out.steps;
+    if (out.steps % check) return false;
+    const double elapsed = sim.time() - s.start_time;
+    out.kinetic_ratio = kinetic_ratio(sim, gravity);
+    if (on_check) on_check(out.kinetic_ratio);
+    if (elapsed > s.fall_time && out.kinetic_ratio < fill.kinetic_ratio) {
+        out.settle_time = sim.time() - s.start_time;
+        return true;
     }
-    out.settle_time = sim.time() - t0;
-    return out;
+    if (elapsed > fill.max_time)
+        throw NumericalError(fmt::format("filling did not settle within {:.3g} s (kinetic-energy ratio {:.3g}, "
+                                         "wanted < {:.3g}): raise [dem] fill_damping_ratio or fill_max_time",
+                                         fill.max_time, out.kinetic_ratio, fill.kinetic_ratio));
+    return false;
+}
+
+FillResult settle(Simulation& sim, const FillSettings& fill, double gravity, const std::function<void(double)>& on_check) {
+    Settling s = begin_settling(sim, gravity);
+    while (!settle_step(sim, s, fill, gravity, on_check)) {}
+    return s.result;
 }
 
 }  // namespace granpress::dem

@@ -26,6 +26,19 @@ struct FillResult {
     double column_height = 0.0;  // of the insertion
 };
 
+// Settling as a sequence of steps, so that a run can stop and be taken up again between two of
+// them (checkpoints): everything settle_step() carries from one step to the next.
+struct Settling {
+    FillResult result;        // steps so far; settle_time once settled
+    double start_time = 0.0;  // simulated time when settling began, s
+    double fall_time = 0.0;   // free-fall time of the highest sphere, s: nothing settles before it
+};
+Settling begin_settling(const Simulation& sim, double gravity);
+// One step; every 50 steps the kinetic ratio is checked (and passed to `on_check`). True once
+// settled; NumericalError past fill.max_time.
+bool settle_step(Simulation& sim, Settling& settling, const FillSettings& fill, double gravity,
+                 const std::function<void(double)>& on_check = {});
+
 // Runs `sim` (its damping set to the fill's) until settled; leaves the upper punch where it was.
 // `on_check` (if set) is called with the kinetic ratio at every check; it may throw Interrupted.
 FillResult settle(Simulation& sim, const FillSettings& fill, double gravity,

@@ -25,45 +25,53 @@ void resize_walls(WallContacts& w, std::size_t n) {
 
 Simulation::Simulation(const Material& material, const EngineSettings& settings, const DieWalls& walls,
                        Particles particles)
-    : material_(material), settings_(settings), walls_(walls), particles_(std::move(particles)) {
-    if (!(settings_.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
-    for (auto& w : wall_) resize_walls(w, particles_.size());
-    stability_ratio_.assign(particles_.size(), std::numeric_limits<double>::infinity());
+    : material_(material) {
+    s_.settings = settings;
+    s_.walls = walls;
+    s_.particles = std::move(particles);
+    if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
+    for (auto& w : s_.wall) resize_walls(w, s_.particles.size());
+    s_.stability_ratio.assign(s_.particles.size(), std::numeric_limits<double>::infinity());
     rebuild_neighbours();
     compute_forces();
 }
 
+Simulation::Simulation(const Material& material, SimulationState state)
+    : material_(material), s_(std::move(state)) {
+    if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
+}
+
 void Simulation::rebuild_neighbours() {
-    pairs_.rebuild(find_neighbour_pairs(particles_.position, particles_.radius, settings_.skin), particles_.size());
-    position_at_rebuild_ = particles_.position;
-    ++rebuilds_;
+    s_.pairs.rebuild(find_neighbour_pairs(s_.particles.position, s_.particles.radius, s_.settings.skin), s_.particles.size());
+    s_.position_at_rebuild = s_.particles.position;
+    ++s_.rebuilds;
 }
 
 void Simulation::evaluate_pairs() {
-    const auto n = static_cast<long>(pairs_.size());
-    const double dt = settings_.time_step;
-    const auto& x = particles_.position;
-    const auto& v = particles_.velocity;
-    const auto& w = particles_.angular_velocity;
-    const auto& radius = particles_.radius;
-    const auto& mass = particles_.mass;
+    const auto n = static_cast<long>(s_.pairs.size());
+    const double dt = s_.settings.time_step;
+    const auto& x = s_.particles.position;
+    const auto& v = s_.particles.velocity;
+    const auto& w = s_.particles.angular_velocity;
+    const auto& radius = s_.particles.radius;
+    const auto& mass = s_.particles.mass;
     long evaluations = 0;
-#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= settings_.parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= s_.settings.parallel_threshold)
     for (long c = 0; c < n; ++c) {
-        const std::uint32_t i = pairs_.first[c], j = pairs_.second[c];
-        ContactHistory& history = pairs_.history[c];
+        const std::uint32_t i = s_.pairs.first[c], j = s_.pairs.second[c];
+        ContactHistory& history = s_.pairs.history[c];
         const Vec3 d = x[j] - x[i];
         const double reach = radius[i] + radius[j];
         const double dist2 = norm2(d);
         auto clear = [&] {
-            pairs_.force_on_first[c] = {};
-            pairs_.torque_on_first[c] = {};
-            pairs_.torque_on_second[c] = {};
-            pairs_.normal_force[c] = 0.0;
-            pairs_.overlap[c] = reach - std::sqrt(dist2);
-            pairs_.bound_stiffness[c] = 0.0;
-            pairs_.elastic_energy[c] = 0.0;
-            pairs_.regime[c] = contact::Regime::separated;
+            s_.pairs.force_on_first[c] = {};
+            s_.pairs.torque_on_first[c] = {};
+            s_.pairs.torque_on_second[c] = {};
+            s_.pairs.normal_force[c] = 0.0;
+            s_.pairs.overlap[c] = reach - std::sqrt(dist2);
+            s_.pairs.bound_stiffness[c] = 0.0;
+            s_.pairs.elastic_energy[c] = 0.0;
+            s_.pairs.regime[c] = contact::Regime::separated;
         };
         if (history.empty() && dist2 >= reach * reach) {  // the common case: a candidate not touching
             clear();
@@ -74,7 +82,7 @@ void Simulation::evaluate_pairs() {
         const Vec3 normal = d * (1.0 / dist);
         const double overlap = reach - dist;
         const contact::ContactLaw law = contact::make_contact_law(
-            contact::particle_pair(material_, radius[i], material_, radius[j]), settings_.normal_model, material_.rolling);
+            contact::particle_pair(material_, radius[i], material_, radius[j]), s_.settings.normal_model, material_.rolling);
         if (!history.empty() && contact::history_expired(law.normal, history.normal, overlap, law.history_gap)) {
             history = {};  // DESIGN 1.2: apart by more than g_hist
             clear();
@@ -90,63 +98,63 @@ void Simulation::evaluate_pairs() {
         k.slip_increment = (dv + lever_i * cross(w[i], normal) + lever_j * cross(w[j], normal)) * dt;
         k.relative_angular_velocity = w[i] - w[j];
         const double effective_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
-        const ContactOutcome out = evaluate_contact(law, history, k, effective_mass, settings_.damping_ratio, dt);
+        const ContactOutcome out = evaluate_contact(law, history, k, effective_mass, s_.settings.damping_ratio, dt);
         history = out.history;
         const Vec3 spin = cross(normal, out.tangential_force);
-        pairs_.force_on_first[c] = out.force_on_first(normal);
-        pairs_.torque_on_first[c] = lever_i * spin + out.rolling_torque;
-        pairs_.torque_on_second[c] = lever_j * spin - out.rolling_torque;
-        pairs_.normal_force[c] = out.normal_force;
-        pairs_.overlap[c] = overlap;
-        pairs_.bound_stiffness[c] = out.bound_stiffness;
-        pairs_.elastic_energy[c] = out.elastic_energy;
-        pairs_.regime[c] = out.regime;
+        s_.pairs.force_on_first[c] = out.force_on_first(normal);
+        s_.pairs.torque_on_first[c] = lever_i * spin + out.rolling_torque;
+        s_.pairs.torque_on_second[c] = lever_j * spin - out.rolling_torque;
+        s_.pairs.normal_force[c] = out.normal_force;
+        s_.pairs.overlap[c] = overlap;
+        s_.pairs.bound_stiffness[c] = out.bound_stiffness;
+        s_.pairs.elastic_energy[c] = out.elastic_energy;
+        s_.pairs.regime[c] = out.regime;
     }
-    contact_evaluations_ += evaluations;
+    s_.contact_evaluations += evaluations;
 }
 
 void Simulation::sum_particle_forces() {
-    const auto n = static_cast<long>(particles_.size());
-    const double dt = settings_.time_step;
-    auto& p = particles_;
+    const auto n = static_cast<long>(s_.particles.size());
+    const double dt = s_.settings.time_step;
+    auto& p = s_.particles;
     long evaluations = 0;
     // Wall laws depend only on the particle's radius: make them once per particle and step
     // (cheap next to the pair loop, and free of shared state).
-#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= settings_.parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= s_.settings.parallel_threshold)
     for (long i = 0; i < n; ++i) {
-        Vec3 force = p.mass[i] * settings_.gravity;
+        Vec3 force = p.mass[i] * s_.settings.gravity;
         Vec3 torque{};
         double stiffness = 0.0;
-        for (std::uint32_t e = pairs_.particle_offset[i]; e < pairs_.particle_offset[i + 1]; ++e) {
-            const std::uint32_t entry = pairs_.particle_entry[e];
+        for (std::uint32_t e = s_.pairs.particle_offset[i]; e < s_.pairs.particle_offset[i + 1]; ++e) {
+            const std::uint32_t entry = s_.pairs.particle_entry[e];
             const std::uint32_t c = entry >> 1;
-            if (pairs_.regime[c] == contact::Regime::separated) continue;
+            if (s_.pairs.regime[c] == contact::Regime::separated) continue;
             if (entry & 1u) {
-                force += pairs_.force_on_first[c];
-                torque += pairs_.torque_on_first[c];
+                force += s_.pairs.force_on_first[c];
+                torque += s_.pairs.torque_on_first[c];
             } else {
-                force -= pairs_.force_on_first[c];
-                torque += pairs_.torque_on_second[c];
+                force -= s_.pairs.force_on_first[c];
+                torque += s_.pairs.torque_on_second[c];
             }
-            stiffness += pairs_.bound_stiffness[c];
+            stiffness += s_.pairs.bound_stiffness[c];
         }
         for (int wi = 0; wi < wall_count; ++wi) {
-            WallContacts& wc = wall_[wi];
+            WallContacts& wc = s_.wall[wi];
             const Wall wall = static_cast<Wall>(wi);
             ContactHistory& history = wc.history[i];
             wc.force[i] = {};
             wc.normal_force[i] = 0.0;
             wc.elastic_energy[i] = 0.0;
             wc.regime[i] = contact::Regime::separated;
-            if (!walls_.is_on(wall)) continue;
-            const WallGeometry g = wall_geometry(walls_, wall, p.position[i], p.radius[i]);
+            if (!s_.walls.is_on(wall)) continue;
+            const WallGeometry g = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]);
             wc.overlap[i] = g.overlap;
             if (history.empty() && g.overlap <= 0.0) continue;
             ++evaluations;
             const contact::PairProperties props = wall == Wall::die
-                                                      ? contact::particle_die_wall(material_, p.radius[i], walls_.die_radius)
+                                                      ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
                                                       : contact::particle_flat_wall(material_, p.radius[i]);
-            const contact::ContactLaw law = contact::make_contact_law(props, settings_.normal_model, material_.rolling);
+            const contact::ContactLaw law = contact::make_contact_law(props, s_.settings.normal_model, material_.rolling);
             if (!history.empty() && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap)) {
                 history = {};
                 continue;
@@ -160,7 +168,7 @@ void Simulation::sum_particle_forces() {
             k.approach_speed = dot(dv, g.normal);
             k.slip_increment = (dv + lever * cross(p.angular_velocity[i], g.normal)) * dt;
             k.relative_angular_velocity = p.angular_velocity[i];
-            const ContactOutcome out = evaluate_contact(law, history, k, p.mass[i], settings_.damping_ratio, dt);
+            const ContactOutcome out = evaluate_contact(law, history, k, p.mass[i], s_.settings.damping_ratio, dt);
             history = out.history;
             if (out.regime == contact::Regime::separated) continue;
             const Vec3 f = out.force_on_first(g.normal);
@@ -174,14 +182,14 @@ void Simulation::sum_particle_forces() {
         }
         p.force[i] = force;
         p.torque[i] = torque;
-        stability_ratio_[i] = stiffness > 0.0 ? p.mass[i] / stiffness : std::numeric_limits<double>::infinity();
+        s_.stability_ratio[i] = stiffness > 0.0 ? p.mass[i] / stiffness : std::numeric_limits<double>::infinity();
     }
-    contact_evaluations_ += evaluations;
+    s_.contact_evaluations += evaluations;
     // Serial sums in particle order: the same bits for every thread count.
     for (int wi = 0; wi < wall_count; ++wi) {
         double sum = 0.0;
-        for (double f : wall_[wi].normal_force) sum += f;
-        wall_force_[wi] = sum;
+        for (double f : s_.wall[wi].normal_force) sum += f;
+        s_.wall_force[wi] = sum;
     }
 }
 
@@ -192,55 +200,55 @@ void Simulation::compute_forces() {
 
 double Simulation::stable_time_step() const {
     double ratio = std::numeric_limits<double>::infinity();
-    for (double r : stability_ratio_) ratio = std::min(ratio, r);
+    for (double r : s_.stability_ratio) ratio = std::min(ratio, r);
     return 0.35 * std::sqrt(ratio);  // DESIGN 1.7
 }
 
 void Simulation::check_stability() const {
-    const double dt = settings_.time_step;
+    const double dt = s_.settings.time_step;
     const double limit = dt * dt / (0.35 * 0.35);
-    for (std::size_t i = 0; i < stability_ratio_.size(); ++i) {
-        if (stability_ratio_[i] >= limit) continue;
+    for (std::size_t i = 0; i < s_.stability_ratio.size(); ++i) {
+        if (s_.stability_ratio[i] >= limit) continue;
         const double safe = stable_time_step();
         throw NumericalError(fmt::format(
             "unstable: at step {} (t = {:.6g} s) particle {} (radius {:.4g} m, contact springs sum(kn + 3.5 kt) = "
             "{:.4g} N/m) allows at most 0.35*sqrt(m/sum) = {:.4g} s, but the time step is {:.4g} s (DESIGN 1.7); "
             "a safe time step for this bed is <= {:.4g} s: lower [dem] time_step_factor by a factor {:.2f} or more, "
             "or raise density_scaling",
-            steps_, time_, i, particles_.radius[i], particles_.mass[i] / stability_ratio_[i],
-            0.35 * std::sqrt(stability_ratio_[i]), dt, 0.9 * safe, dt / (0.9 * safe)));
+            s_.steps, s_.time, i, s_.particles.radius[i], s_.particles.mass[i] / s_.stability_ratio[i],
+            0.35 * std::sqrt(s_.stability_ratio[i]), dt, 0.9 * safe, dt / (0.9 * safe)));
     }
 }
 
 void Simulation::step() {
-    const double dt = settings_.time_step, half = 0.5 * dt;
-    auto& p = particles_;
+    const double dt = s_.settings.time_step, half = 0.5 * dt;
+    auto& p = s_.particles;
     const auto n = static_cast<long>(p.size());
     double drift2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : drift2) if (n >= settings_.parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(max : drift2) if (n >= s_.settings.parallel_threshold)
     for (long i = 0; i < n; ++i) {
         p.velocity[i] += (half / p.mass[i]) * p.force[i];
         p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
         p.position[i] += dt * p.velocity[i];
-        drift2 = std::max(drift2, norm2(p.position[i] - position_at_rebuild_[i]));
+        drift2 = std::max(drift2, norm2(p.position[i] - s_.position_at_rebuild[i]));
     }
     const double upper_force_before = wall_force(Wall::upper_punch);
-    const double punch_step = dt * walls_.upper_velocity;
-    walls_.upper_z += punch_step;
-    time_ += dt;
-    ++steps_;
+    const double punch_step = dt * s_.walls.upper_velocity;
+    s_.walls.upper_z += punch_step;
+    s_.time += dt;
+    ++s_.steps;
     // Verlet skin: no pair can come into contact before some particle has moved half the skin.
-    const double trigger = 0.5 * settings_.skin;
-    if (drift2 > trigger * trigger || (settings_.rebuild_every > 0 && steps_ % settings_.rebuild_every == 0))
+    const double trigger = 0.5 * s_.settings.skin;
+    if (drift2 > trigger * trigger || (s_.settings.rebuild_every > 0 && s_.steps % s_.settings.rebuild_every == 0))
         rebuild_neighbours();
     compute_forces();
-    punch_work_ += 0.5 * (upper_force_before + wall_force(Wall::upper_punch)) * (-punch_step);
-#pragma omp parallel for schedule(static) if (n >= settings_.parallel_threshold)
+    s_.punch_work += 0.5 * (upper_force_before + wall_force(Wall::upper_punch)) * (-punch_step);
+#pragma omp parallel for schedule(static) if (n >= s_.settings.parallel_threshold)
     for (long i = 0; i < n; ++i) {
         p.velocity[i] += (half / p.mass[i]) * p.force[i];
         p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
     }
-    if (settings_.check_stability) check_stability();
+    if (s_.settings.check_stability) check_stability();
 }
 
 namespace {
@@ -248,22 +256,22 @@ template <class T> std::size_t bytes(const std::vector<T>& v) { return v.capacit
 }  // namespace
 
 std::size_t Simulation::memory_bytes() const {
-    const auto& p = particles_;
+    const auto& p = s_.particles;
     std::size_t b = bytes(p.position) + bytes(p.velocity) + bytes(p.angular_velocity) + bytes(p.force) +
                     bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia);
-    for (const auto& w : wall_)
+    for (const auto& w : s_.wall)
         b += bytes(w.history) + bytes(w.force) + bytes(w.normal_force) + bytes(w.overlap) + bytes(w.elastic_energy) +
              bytes(w.regime);
-    const auto& c = pairs_;
+    const auto& c = s_.pairs;
     b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.force_on_first) + bytes(c.torque_on_first) +
          bytes(c.torque_on_second) + bytes(c.normal_force) + bytes(c.overlap) + bytes(c.bound_stiffness) +
          bytes(c.elastic_energy) + bytes(c.regime) + bytes(c.particle_offset) + bytes(c.particle_entry);
-    return b + bytes(position_at_rebuild_) + bytes(stability_ratio_);
+    return b + bytes(s_.position_at_rebuild) + bytes(s_.stability_ratio);
 }
 
 double Simulation::kinetic_energy() const {
     double e = 0.0;
-    const auto& p = particles_;
+    const auto& p = s_.particles;
     for (std::size_t i = 0; i < p.size(); ++i)
         e += 0.5 * (p.mass[i] * norm2(p.velocity[i]) + p.inertia[i] * norm2(p.angular_velocity[i]));
     return e;
@@ -271,16 +279,16 @@ double Simulation::kinetic_energy() const {
 
 double Simulation::elastic_energy() const {
     double e = 0.0;
-    for (double v : pairs_.elastic_energy) e += v;
-    for (const auto& w : wall_)
+    for (double v : s_.pairs.elastic_energy) e += v;
+    for (const auto& w : s_.wall)
         for (double v : w.elastic_energy) e += v;
     return e;
 }
 
 double Simulation::gravitational_energy() const {
     double e = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-        e -= particles_.mass[i] * dot(settings_.gravity, particles_.position[i]);
+    for (std::size_t i = 0; i < s_.particles.size(); ++i)
+        e -= s_.particles.mass[i] * dot(s_.settings.gravity, s_.particles.position[i]);
     return e;
 }
 
