@@ -31,6 +31,8 @@ struct DemOptions {
     int threads = 0;
     std::optional<long> seed;
     std::optional<double> density_scaling, time_step_factor;
+    std::string checkpoint_every;  // a time ("30 s", "10 min"); "": no checkpoints
+    std::string resume;            // a run directory with a checkpoint: go on from there
 };
 void run_dem(const DemOptions& options);
 

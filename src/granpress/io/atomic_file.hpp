@@ -3,6 +3,7 @@
 // rename over the final name on commit(). A file not committed is removed when destroyed.
 #include <fstream>
 #include <string>
+#include <string_view>
 
 namespace granpress::io {
 
@@ -28,5 +29,10 @@ private:
 
 // Whole-file convenience.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+// The same, and on the disk before the rename (fsync of the file, then of its directory): for a
+// file that a later run trusts, such as a checkpoint. The old file under `path` stays whole until
+// the new one replaces it, whenever the process is killed; InputError naming the path on failure.
+void write_file_durably(const std::string& path, std::string_view content);
 
 }  // namespace granpress::io

@@ -341,7 +341,7 @@ CardTable parse(std::string_view text, const std::string& name) {
 }
 }  // namespace
 
-CardTable load_card(const std::string& path) {
+std::string read_card_text(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(fmt::format("{}: cannot open card (this is a directory, not a TOML file)", path));
@@ -350,8 +350,10 @@ CardTable load_card(const std::string& path) {
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw InputError(fmt::format("{}: cannot read card (read error)", path));
-    return parse(text.str(), path);
+    return text.str();
 }
+
+CardTable load_card(const std::string& path) { return parse(read_card_text(path), path); }
 
 CardTable parse_card(std::string_view text, const std::string& name) { return parse(text, name); }
 

@@ -104,6 +104,9 @@ private:
 
 // Parses a card; InputError "file: cannot open" or "file:line:column: malformed TOML: ...".
 CardTable load_card(const std::string& path);
+// The card's text as load_card reads it (a checkpoint keeps it: parse_card(text, path) is then
+// the same card even if the file has changed since).
+std::string read_card_text(const std::string& path);
 // Same, from text already in memory (tests, fuzzing); `name` stands in for the file name.
 CardTable parse_card(std::string_view text, const std::string& name);
 

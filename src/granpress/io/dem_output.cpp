@@ -2,9 +2,14 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "granpress/contact/contact_law.hpp"
 
 namespace granpress::io {
+
+std::string snapshot_vtu_name(long index) { return fmt::format("particles_{:04d}.vtu", index); }
+std::string snapshot_contacts_name(long index) { return fmt::format("contacts_{:04d}.csv", index); }
 
 CsvTable make_curve_table() {
     return {{"time_s", "punch_position_m", "relative_density", "upper_punch_pressure_Pa", "lower_punch_pressure_Pa",

@@ -11,6 +11,16 @@
 
 namespace granpress::io {
 
+// One snapshot the run wrote (particles_NNNN.vtu and contacts_NNNN.csv), for particles.pvd and
+// summary.json; a checkpoint keeps the list, so that a resumed run goes on numbering.
+struct SnapshotEntry {
+    long index = 0;
+    std::string label;  // "fill", "D=0.700", "peak", "end"
+    double time = 0.0, relative_density = 0.0, upper_punch_pressure = 0.0;
+};
+std::string snapshot_vtu_name(long index);       // particles_NNNN.vtu
+std::string snapshot_contacts_name(long index);  // contacts_NNNN.csv
+
 // The curve's header: the columns first, in its order, then extras.
 CsvTable make_curve_table();
 void add_curve_row(CsvTable& table, const dem::CurveRow& row);
