@@ -233,7 +233,7 @@ void add_dem(CLI::App& app) {
     sub->add_option("--time-step-factor", o->time_step_factor, "overrides [dem] time_step_factor")->check(CLI::Range(1e-6, 1.0));
     sub->add_option("--model", o->model, "overrides [dem] normal_model")->check(CLI::IsMember(normal_model_choices()));
     sub->add_option("--checkpoint-every", o->checkpoint_every,
-                    "write OUT/checkpoint.bin every T of wall-clock time (\"30 s\", \"10 min\"; a bare number is "
+                    "write checkpoint.bin in the output directory every T of wall-clock time (\"30 s\", \"10 min\"; a bare number is "
                     "seconds), and on Ctrl-C/SIGTERM; removed when the run completes");
     sub->add_option("--resume", o->resume, "go on with the run in DIR from its checkpoint (inputs, flags and the "
                                            "curve so far come from it): the same curve.csv as the uninterrupted run");
