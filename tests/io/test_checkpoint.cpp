@@ -244,7 +244,7 @@ TEST_CASE("a damaged, truncated, foreign or other-version checkpoint is refused 
     }
 }
 
-TEST_CASE("a checkpoint file is written whole and read back; a missing one is named", "[io][checkpoint]") {
+TEST_CASE("a checkpoint file is written whole and read back, and a missing one is named", "[io][checkpoint]") {
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("granpress-checkpoint-" + std::to_string(::getpid()));
     fs::create_directories(dir);
