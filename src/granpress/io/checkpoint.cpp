@@ -10,6 +10,7 @@
 #include "granpress/io/atomic_file.hpp"
 #include "granpress/io/byte_codec.hpp"
 #include "granpress/io/crc32.hpp"
+#include "granpress/io/dem_run_codec.hpp"
 #include "granpress/io/dem_state_codec.hpp"
 
 namespace granpress::io {
