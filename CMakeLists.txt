@@ -86,9 +86,13 @@ target_compile_definitions(granpress_tests PRIVATE
   GRANPRESS_BINARY="$<TARGET_FILE:granpress>")
 add_dependencies(granpress_tests granpress)
 include(Catch)
-catch_discover_tests(granpress_tests TEST_SPEC "~[slow]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# A name the discovery mangles (a ';' cuts it) would match no case and pass with nothing run:
+# such a ctest test fails instead.
+set(no_case_ran "No test cases matched|No tests ran")
+catch_discover_tests(granpress_tests TEST_SPEC "~[slow]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  PROPERTIES FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 catch_discover_tests(granpress_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: "
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES LABELS slow)
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES LABELS slow FAIL_REGULAR_EXPRESSION "${no_case_ran}")
 # The DEM snapshots read by VTK itself (Debian's python3-vtk9: the system Python, not a venv's);
 # skipped, not failed, where it is absent.
 find_program(GRANPRESS_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -34,7 +34,7 @@ TEST_CASE("granpress curve: cohorts or a scan grid beyond memory are refused wit
     CHECK_THAT(scan.err, Catch::Contains("the cohort-by-cohort pass") && Catch::Contains("reduce the node counts or --points"));
 }
 
-TEST_CASE("granpress dem: spheres through each other stop the run with exit 3, naming them; no final curve",
+TEST_CASE("granpress dem: spheres through each other stop the run with exit 3, naming them, no final curve",
           "[cli][health]") {
     const Scratch scratch("dem_overlap");
     const auto packing = scratch.write("packing.csv",

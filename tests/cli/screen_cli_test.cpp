@@ -17,7 +17,7 @@ std::string grid_text(const std::string& vary) {
 }
 }  // namespace
 
-TEST_CASE("screen: same table with 1 and 2 threads; a bad row is reported and the table goes on", "[cli][screen]") {
+TEST_CASE("screen: same table with 1 and 2 threads, a bad row is reported and the table goes on", "[cli][screen]") {
     Scratch scratch("screen_threads");
     const auto grid = scratch.write("grid.toml", grid_text("yield_pressure = [\"60 MPa\", \"90 MPa\", \"120 MPa\"]\n"
                                                            "max_plastic_indentation_ratio = [0.22, 1e-6]"));

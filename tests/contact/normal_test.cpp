@@ -74,7 +74,7 @@ TEST_CASE("Thornton-Ning identities of DESIGN 1.2 hold for random materials and 
     }
 }
 
-TEST_CASE("The force is continuous at the yield overlap and at the cap; the slope jumps by sqrt(de/dy) at the cap",
+TEST_CASE("The force is continuous at the yield overlap and at the cap, the slope jumps by sqrt(de/dy) at the cap",
           "[contact]") {
     test::RandomMaterials random;
     for (int i = 0; i < cases; ++i) {
@@ -85,11 +85,18 @@ TEST_CASE("The force is continuous at the yield overlap and at the cap; the slop
         if (!(law.max_plastic_overlap > 1.01 * law.yield_overlap)) continue;
         const double eps = 1e-9;
         const double dy = law.yield_overlap, de = law.max_plastic_overlap;
-        REQUIRE_THAT(load_to(law, dy * (1 + eps)).force, WithinRel(load_to(law, dy * (1 - eps)).force, 1e-8));
+        // Each side extrapolated to the kink along its own slope must meet the other: a jump in
+        // the force would remain, while the slopes (stiff past the cap) are accounted for exactly.
+        auto meet = [&](double kink, const auto& below, const auto& above) {
+            const double from_below = below.force + below.stiffness * eps * kink;
+            const double from_above = above.force - above.stiffness * eps * kink;
+            REQUIRE_THAT(from_above, WithinRel(from_below, 1e-10));
+        };
+        meet(dy, load_to(law, dy * (1 - eps)), load_to(law, dy * (1 + eps)));
         const auto below = load_to(law, de * (1 - eps)), above = load_to(law, de * (1 + eps));
         REQUIRE(below.regime == Regime::plastic);
         REQUIRE(above.regime == Regime::capped);
-        REQUIRE_THAT(above.force, WithinRel(below.force, 1e-7));
+        meet(de, below, above);
         REQUIRE_THAT(above.stiffness / below.stiffness, WithinRel(std::sqrt(de / dy), 1e-6));
         REQUIRE_THAT(above.stiffness, WithinRel(2.0 * pair.effective_modulus * std::sqrt(pair.effective_radius * de), 1e-6));
     }
@@ -162,7 +169,7 @@ TEST_CASE("The energy dissipated in a load-unload loop equals the analytical loo
     }
 }
 
-TEST_CASE("A cap at the yield overlap is plain Hertz; no cap is the original law", "[contact]") {
+TEST_CASE("A cap at the yield overlap is plain Hertz, no cap is the original law", "[contact]") {
     test::RandomMaterials random;
     Material m = random.material();
     const double r = 200e-6;

@@ -26,7 +26,7 @@ TEST_CASE("require_memory: refuses above the budget with the estimate, the budge
     }
 }
 
-TEST_CASE("require_memory: no budget set means no limit; the machine reports some memory", "[core][memory]") {
+TEST_CASE("require_memory: no budget set means no limit, the machine reports some memory", "[core][memory]") {
     const BudgetGuard guard(0);
     CHECK_NOTHROW(require_memory(1e18, "anything", "nothing"));
     CHECK(available_memory_bytes() > (std::size_t{64} << 20));

@@ -45,7 +45,7 @@ pressures = ["100 MPa"]
     CHECK(grid.target_pressures == std::vector<double>{100e6});
 }
 
-TEST_CASE("A row the card reader rejects keeps its reason; the others go on", "[io][screen]") {
+TEST_CASE("A row the card reader rejects keeps its reason, the others go on", "[io][screen]") {
     const auto grid = io::load_screen_card(write_grid("bad-row.toml", R"(
 [vary]
 max_plastic_indentation_ratio = [0.22, 1e-6]

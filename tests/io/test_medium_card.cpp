@@ -11,7 +11,7 @@ namespace {
 const char* head = "[die]\ndiameter = \"10 mm\"\nparticle_count = 5000\n[protocol]\ntarget_pressure = \"200 MPa\"\n";
 }
 
-TEST_CASE("[medium] keys fill the settings; absent keys keep the defaults", "[io][medium]") {
+TEST_CASE("[medium] keys fill the settings, absent keys keep the defaults", "[io][medium]") {
     const auto card = io::read_scenario_card(io::parse_card(
         std::string(head) + "[medium]\ninitial_density = 0.62\nclosure = \"neighbour-shell\"\ninitial_coordination = 5.5\n"
                             "neighbour_shell_amplitude = 14.0\nneighbour_shell_exponent = 0.6\norientation_nodes = 24\n",

@@ -13,7 +13,7 @@ using namespace granpress;
 using namespace granpress::medium;
 using namespace granpress::medium::testing;
 
-TEST_CASE("linear closure: weights sum to Z0 + k (Dlim − D0); Z(D) follows the closure", "[medium][closure]") {
+TEST_CASE("linear closure: weights sum to Z0 + k (Dlim − D0), Z(D) follows the closure", "[medium][closure]") {
     const MediumModel model = build_medium_model(test_material(), test_settings(NormalModel::thornton_ning_capped, 12.0));
     double total = 0.0;
     for (const Cohort& c : model.cohorts) total += c.weight;
@@ -25,7 +25,7 @@ TEST_CASE("linear closure: weights sum to Z0 + k (Dlim − D0); Z(D) follows the
         if (c.born) CHECK(std::abs(evaluate_cohort(model.pairs[0], c, {}, c.touch_stretch).overlap) < 1e-15);
 }
 
-TEST_CASE("neighbour shell: nodes in u integrate N(r) exactly; contacts form along the axis first", "[medium][closure]") {
+TEST_CASE("neighbour shell: nodes in u integrate N(r) exactly, contacts form along the axis first", "[medium][closure]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped);
     s.closure.kind = ClosureKind::neighbour_shell;
     s.closure.shell_amplitude = 12.0;

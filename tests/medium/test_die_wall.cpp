@@ -8,7 +8,7 @@
 
 using namespace granpress::medium;
 
-TEST_CASE("Janssen column: the mean of the axial profile is the medium's stress; friction reverses", "[medium]") {
+TEST_CASE("Janssen column: the mean of the axial profile is the medium's stress, friction reverses", "[medium]") {
     const DieColumn die{10e-3, 4e-3, 0.25};
     const double stretch = 0.8, axial = 150e6, radial = 45e6;  // K = 0.3
     const double beta = 4.0 * 0.25 * 0.3 * 4e-3 * 0.8 / 10e-3;
