@@ -33,28 +33,31 @@ for law in thornton-ning-capped thornton-ning; do
     cp "$work/compare-$law-from-0.64/$f.png" "$figures/$f-$law-from-0.64.png"
   done
 done
-# Calibration transfer (issue 5): the closures measured on this MCC bed (compare --calibrate),
-# used for a different card (lactose) and a different size distribution (MCC sieved 300-500 um),
-# against each one's own DEM run and against its own DEM-measured closures.
+# Calibration transfer (issue 5): the closures measured on this MCC bed (compare --calibrate, from
+# the fill and from D = 0.64), used for a different card (starch) and a different size distribution
+# (MCC sieved 300-500 um), against each one's own DEM run and against its own DEM-measured closures.
 calibration=$work/calibration
 ./build/granpress compare --material "$material" --scenario "$scenario" --dem-run "$work/dem-thornton-ning-capped" \
   --calibrate --out-dir "$calibration" >/dev/null
+./build/granpress compare --material "$material" --scenario "$scenario" --dem-run "$work/dem-thornton-ning-capped" \
+  --calibrate --start-density 0.64 --out-dir "$calibration-from-0.64" >/dev/null
 narrow=$work/mcc-granules-300-500um.toml
 sed -e 's/^min_diameter = .*/min_diameter = "300 um"/' -e 's/^max_diameter = .*/max_diameter = "500 um"/' \
   -e 's/^size = .*/size = "assumed: the MCC card sieved to 300-500 um, for the calibration-transfer test"/' \
   "$material" > "$narrow"
-for case in lactose narrow; do
-  card=models/materials/lactose-granules.toml
+for case in starch narrow; do
+  card=models/materials/starch-granules.toml
   [ "$case" = narrow ] && card=$narrow
   if [ ! -f "$work/dem-$case/summary.json" ]; then
     ./build/granpress dem --material "$card" --scenario "$scenario" --out-dir "$work/dem-$case"
   fi
-  ./build/granpress compare --material "$card" --scenario "$scenario" --dem-run "$work/dem-$case" \
-    --out-dir "$work/transfer-$case-own"
-  for closure in closure closure-linear; do
-    ./build/granpress compare --material "$card" --scenario "$scenario" --dem-run "$work/dem-$case" \
-      --closure-file "$calibration/$closure.toml" --out-dir "$work/transfer-$case-$closure"
-  done
+  run_compare() { ./build/granpress compare --material "$card" --scenario "$scenario" --dem-run "$work/dem-$case" "$@"; }
+  run_compare --out-dir "$work/transfer-$case-own"
+  run_compare --start-density 0.64 --out-dir "$work/transfer-$case-own-from-0.64"
+  run_compare --closure-file "$calibration/closure.toml" --out-dir "$work/transfer-$case-closure"
+  run_compare --closure-file "$calibration/closure-linear.toml" --out-dir "$work/transfer-$case-closure-linear"
+  run_compare --start-density 0.64 --closure-file "$calibration-from-0.64/closure-linear.toml" \
+    --out-dir "$work/transfer-$case-closure-linear-from-0.64"
 done
 python3 scripts/validation_report.py "$work" "$scenario" "validation/$name" > "$report.tmp"
 mv "$report.tmp" "$report"

@@ -87,6 +87,13 @@ TEST_CASE("compare runs DEM and the medium from the same state, outputs read bac
     const auto transfer_table = io::read_csv((transfer / "compare.csv").string());
     CHECK(transfer_table.column("medium_linear_axial_pressure_Pa") >= 0);
     CHECK(transfer_table.column("medium_shell_axial_pressure_Pa") < 0);
+    // That linear closure holds from the fill: from a later start density it is refused, naming the right one.
+    r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml "
+                      "--dem-run " + quoted((out / "dem").string()) + " --start-density 0.7 --closure-file " +
+                          quoted((out / "closure-linear.toml").string()) + " --out-dir " + quoted(transfer.string()),
+                      scratch);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("gives Z0 at D = ") && Catch::Contains("use --start-density"));
 
     r = run_granpress("compare --material models/materials/mcc-granules.toml --scenario tests/data/die-tiny.toml --dem-run " +
                           quoted(scratch.dir.string()) + " --out-dir " + quoted(again.string()),

@@ -186,11 +186,17 @@ void run(const CompareOptions& o) {
     if (!o.closure_file.empty()) {
         // A closure calibrated on another bed (compare --calibrate there): only the state of this
         // bed (D0, its die and size distribution) comes from this run, the contacts from the file.
-        if (o.start_density) throw InputError("option --closure-file: give it without --start-density");
         medium::MediumSettings calibrated = base;
         io::read_closure_file(o.closure_file, calibrated);
-        calibrated.initial_density = d0;
         const bool is_linear = calibrated.closure.kind == medium::ClosureKind::linear;
+        if (o.start_density) {
+            // The file's Z0 holds at its own start density: the two must be the same.
+            if (!is_linear) throw InputError("option --closure-file: with --start-density, the closure must be linear");
+            if (std::abs(calibrated.initial_density - start_density) > 1e-6)
+                throw InputError(fmt::format("option --closure-file: {} gives Z0 at D = {:.6g}; use --start-density {:.6g}",
+                                             o.closure_file, calibrated.initial_density, calibrated.initial_density));
+        }
+        calibrated.initial_density = start_density;
         runs = {{is_linear ? "linear" : "neighbour-shell", calibrated, {}, {}, 0.0}};
     }
     for (MediumRun& r : runs) {
@@ -327,11 +333,11 @@ void run(const CompareOptions& o) {
                         dem_dir, d0));
         io::write_file_atomically(
             (fs::path(o.out_dir) / "closure-linear.toml").string(),
-            fmt::format("# DEM-measured closure from {} (granpress compare --calibrate): Z0 of the filled bed and\n"
-                        "# the DEM's dZ/dD on loading up to D = 0.85\n"
+            fmt::format("# DEM-measured closure from {} (granpress compare --calibrate): Z of the DEM bed at the\n"
+                        "# medium's start density and the DEM's dZ/dD on loading from there up to D = 0.85\n"
                         "[medium]\ninitial_density = {:.6g}\nclosure = \"linear\"\ninitial_coordination = {:.6g}\n"
                         "coordination_slope = {:.6g}\n",
-                        dem_dir, d0, z0, std::max(0.0, dem_slope)));
+                        dem_dir, start_density, start_coordination, std::max(0.0, dem_slope)));
     }
 
     auto plot_closures = [&](const std::string& png, const std::string& title, const std::string& ylabel,
