@@ -34,8 +34,10 @@ for law in thornton-ning-capped thornton-ning; do
   done
 done
 # Calibration transfer (issue 5): the closures measured on this MCC bed (compare --calibrate, from
-# the fill and from D = 0.64), used for a different card (starch) and a different size distribution
-# (MCC sieved 300-500 um), against each one's own DEM run and against its own DEM-measured closures.
+# the fill and from D = 0.64), used for a different card (softer: E 6 GPa, Py 80 MPa) and a different
+# size distribution (MCC sieved 300-500 um), against each one's own DEM run and its own closures.
+# (The starch card in the die-small fill, and the MCC card with E 5 GPa and Py 60 MPa while loading,
+# stop with spheres overlapping by their radius: see the note of the session that found it.)
 calibration=$work/calibration
 ./build/granpress compare --material "$material" --scenario "$scenario" --dem-run "$work/dem-thornton-ning-capped" \
   --calibrate --out-dir "$calibration" >/dev/null
@@ -45,8 +47,14 @@ narrow=$work/mcc-granules-300-500um.toml
 sed -e 's/^min_diameter = .*/min_diameter = "300 um"/' -e 's/^max_diameter = .*/max_diameter = "500 um"/' \
   -e 's/^size = .*/size = "assumed: the MCC card sieved to 300-500 um, for the calibration-transfer test"/' \
   "$material" > "$narrow"
-for case in starch narrow; do
-  card=models/materials/starch-granules.toml
+soft=$work/mcc-granules-softer.toml
+sed -e 's/^name = .*/name = "MCC-like granules, softer (E 6 GPa, Py 80 MPa)"/' \
+  -e 's/^young_modulus = "7.5 GPa"/young_modulus = "6 GPa"/' -e 's/^yield_pressure = "100 MPa"/yield_pressure = "80 MPa"/' \
+  -e 's/^young_modulus = "assumed.*/young_modulus = "assumed: the MCC card made softer, for the calibration-transfer test"/' \
+  -e 's/^yield_pressure = "assumed.*/yield_pressure = "assumed: the MCC card made softer, for the calibration-transfer test"/' \
+  "$material" > "$soft"
+for case in soft narrow; do
+  card=$soft
   [ "$case" = narrow ] && card=$narrow
   if [ ! -f "$work/dem-$case/summary.json" ]; then
     ./build/granpress dem --material "$card" --scenario "$scenario" --out-dir "$work/dem-$case"

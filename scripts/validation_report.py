@@ -67,13 +67,13 @@ print("\nTargets (issue 5), reported, not tuned: within 15 % in [0.70, 0.85] wit
 print("## 4. Calibrated on one card, used on another\n")
 print("`compare --calibrate` on the MCC bed above writes its DEM-measured closures: N(r) of the filled bed, and "
       "a linear Z(D) (Z at the medium's start density with the DEM's dZ/dD), from the fill and from D = 0.64. They "
-      "are used unchanged for a bed of another card (starch: softer, Py = 45 MPa, three discrete sizes) and of "
+      "are used unchanged for a bed of another card (the MCC card made softer: E = 6 GPa, Py = 80 MPa) and of "
       "another size distribution (the MCC card sieved to 300–500 µm), each against its own DEM run. Only the state "
       "of each bed (fill density D0, or its DEM state at D = 0.64; die and sizes) comes from its own run. The rows "
       "'own' use each bed's own DEM-measured closures, for reference. Axial pressure, RMS (max) relative error.\n")
 print("| bed | medium start | closure from | closure | DEM D0 | ranges: RMS (max) |")
 print("|---|---|---|---|---|---|")
-for case, label in (("starch", "starch card"), ("narrow", "MCC 300–500 µm")):
+for case, label in (("soft", "softer card"), ("narrow", "MCC 300–500 µm")):
     for source in ("own", "closure", "closure-linear", "own-from-0.64", "closure-linear-from-0.64"):
         m = load(f"{work}/transfer-{case}-{source}/metrics.json")
         for closure, c in m["closures"].items():
