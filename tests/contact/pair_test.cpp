@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "granpress/contact/pair.hpp"
+#include "granpress/contact/same_material_pairs.hpp"
 #include "random_materials.hpp"
 
 using namespace granpress;
@@ -49,4 +50,31 @@ TEST_CASE("Effective radius, modulus and mass of particle-particle, punch and di
         const auto same = particle_pair(a, ra, a, ra);
         REQUIRE_THAT(same.max_plastic_overlap, WithinRel(0.5 * a.max_plastic_indentation_ratio * ra, 1e-14));
     }
+}
+
+TEST_CASE("SameMaterialPairs gives particle_pair's doubles bit for bit", "[contact]") {
+    test::RandomMaterials random;
+    auto same_bits = [](const PairProperties& x, const PairProperties& y) {
+        return x.effective_radius == y.effective_radius && x.effective_modulus == y.effective_modulus &&
+               x.effective_shear_modulus == y.effective_shear_modulus && x.effective_mass == y.effective_mass &&
+               x.yield_pressure == y.yield_pressure && x.max_plastic_overlap == y.max_plastic_overlap &&
+               x.sliding_friction == y.sliding_friction && x.rolling_friction == y.rolling_friction &&
+               x.history_gap == y.history_gap;
+    };
+    int checked = 0;
+    for (int i = 0; i < 200; ++i) {
+        Material m = random.material();
+        m.history_gap_ratio = random.uniform(0.01, 0.1);
+        for (DeltaERule rule : {DeltaERule::per_particle, DeltaERule::effective_radius}) {
+            m.delta_e_rule = rule;
+            const SameMaterialPairs pairs(m);
+            for (int k = 0; k < 20; ++k) {
+                const double ra = random.radius(), rb = random.radius();
+                REQUIRE(same_bits(pairs(ra, rb), particle_pair(m, ra, m, rb)));
+                REQUIRE(same_bits(pairs(ra, ra), particle_pair(m, ra, m, ra)));
+                ++checked;
+            }
+        }
+    }
+    CHECK(checked == 8000);
 }

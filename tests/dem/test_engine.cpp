@@ -226,6 +226,36 @@ TEST_CASE("one and two threads give the same bed, bit for bit", "[dem][engine][t
     CHECK(same);
 }
 
+TEST_CASE("a die run on threads: 2 threads twice give the same bits, and 1 thread the same curve", "[dem][engine][threads]") {
+    // The small run is below the default parallel_threshold; 0 puts every loop of the step, the
+    // force evaluation and the neighbour search on the threads (filling, loading, unloading).
+    DieRunInput in = small_run();
+    in.settings.parallel_threshold = 0;
+    auto run_on = [&](int threads) {
+        const int saved = omp_get_max_threads();
+        omp_set_num_threads(threads);
+        int team = 0;
+#pragma omp parallel
+        {
+#pragma omp single
+            team = omp_get_num_threads();
+        }
+        auto rows = run_curve(in);
+        omp_set_num_threads(saved);
+        CHECK(team == threads);  // the threaded paths really ran with this many threads
+        return rows;
+    };
+    const auto two = run_on(2), again = run_on(2), one = run_on(1);
+    REQUIRE(two.size() > 50);
+    CHECK(same_bits(two, again));
+    // The engine sums in one fixed order, so one thread gives the same bits too (round-off would
+    // be allowed; none is needed).
+    CHECK(same_bits(two, one));
+    // And the default threshold (every loop on one thread for 150 granules) gives the same bits.
+    in.settings.parallel_threshold = 2048;
+    CHECK(same_bits(two, run_on(2)));
+}
+
 TEST_CASE("rebuilding the neighbour list every step changes nothing", "[dem][engine]") {
     DieRunInput in = small_run();
     const auto lazy = run_curve(in);

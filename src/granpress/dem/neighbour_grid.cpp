@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 namespace granpress::dem {
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const std::vector<Vec3>& position,
                                                                           const std::vector<double>& radius,
-                                                                          double skin) {
+                                                                          double skin, bool threaded) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
     const std::size_t n = position.size();
     if (n < 2) return pairs;
@@ -43,27 +45,42 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
         std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
         for (std::size_t i = 0; i < n; ++i) members[fill[static_cast<std::size_t>(cell_of[i])]++] = static_cast<std::uint32_t>(i);
     }
-    std::vector<std::uint32_t> partners;
-    for (std::size_t i = 0; i < n; ++i) {
-        const long c = cell_of[i];
-        const long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
-        partners.clear();
-        for (long dz = -1; dz <= 1; ++dz)
-            for (long dy = -1; dy <= 1; ++dy)
-                for (long dx = -1; dx <= 1; ++dx) {
-                    const long x = cx + dx, y = cy + dy, z = cz + dz;
-                    if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
-                    const auto k = static_cast<std::size_t>((z * ny + y) * nx + x);
-                    for (std::uint32_t m = count[k]; m < count[k + 1]; ++m) {
-                        const std::uint32_t j = members[m];
-                        if (j <= i) continue;
-                        const double cut = radius[i] + radius[j] + skin;
-                        if (norm2(position[j] - position[i]) < cut * cut) partners.push_back(j);
+    // Each thread searches one contiguous block of first particles and the blocks are joined in
+    // order: the same sorted list as one thread would make, for any thread count.
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> blocks;
+#pragma omp parallel if (threaded)
+    {
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+        blocks.resize(threads);
+        auto& block = blocks[t];
+        std::vector<std::uint32_t> partners;
+        for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
+            const long c = cell_of[i];
+            const long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+            partners.clear();
+            for (long dz = -1; dz <= 1; ++dz)
+                for (long dy = -1; dy <= 1; ++dy)
+                    for (long dx = -1; dx <= 1; ++dx) {
+                        const long x = cx + dx, y = cy + dy, z = cz + dz;
+                        if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+                        const auto k = static_cast<std::size_t>((z * ny + y) * nx + x);
+                        for (std::uint32_t m = count[k]; m < count[k + 1]; ++m) {
+                            const std::uint32_t j = members[m];
+                            if (j <= i) continue;
+                            const double cut = radius[i] + radius[j] + skin;
+                            if (norm2(position[j] - position[i]) < cut * cut) partners.push_back(j);
+                        }
                     }
-                }
-        std::sort(partners.begin(), partners.end());
-        for (std::uint32_t j : partners) pairs.emplace_back(static_cast<std::uint32_t>(i), j);
+            std::sort(partners.begin(), partners.end());
+            for (std::uint32_t j : partners) block.emplace_back(static_cast<std::uint32_t>(i), j);
+        }
     }
+    std::size_t total = 0;
+    for (const auto& b : blocks) total += b.size();
+    pairs.reserve(total);
+    for (const auto& b : blocks) pairs.insert(pairs.end(), b.begin(), b.end());
     return pairs;
 }
 

@@ -25,7 +25,7 @@ void resize_walls(WallContacts& w, std::size_t n) {
 
 Simulation::Simulation(const Material& material, const EngineSettings& settings, const DieWalls& walls,
                        Particles particles)
-    : material_(material) {
+    : material_(material), same_material_(material) {
     s_.settings = settings;
     s_.walls = walls;
     s_.particles = std::move(particles);
@@ -37,52 +37,64 @@ Simulation::Simulation(const Material& material, const EngineSettings& settings,
 }
 
 Simulation::Simulation(const Material& material, SimulationState state)
-    : material_(material), s_(std::move(state)) {
+    : material_(material), same_material_(material), s_(std::move(state)) {
     if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
 }
 
 void Simulation::rebuild_neighbours() {
-    s_.pairs.rebuild(find_neighbour_pairs(s_.particles.position, s_.particles.radius, s_.settings.skin), s_.particles.size());
+    s_.pairs.rebuild(find_neighbour_pairs(s_.particles.position, s_.particles.radius, s_.settings.skin, threaded()),
+                     s_.particles.size());
     s_.position_at_rebuild = s_.particles.position;
     ++s_.rebuilds;
 }
 
-void Simulation::evaluate_pairs() {
-    const auto n = static_cast<long>(s_.pairs.size());
+bool Simulation::threaded() const {
+    return static_cast<long>(s_.particles.size()) >= s_.settings.parallel_threshold;
+}
+
+// Called by every thread of a team (or outside one): each pair is evaluated by one thread and
+// writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
+// regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
+// but its overlap.
+void Simulation::evaluate_pairs(long& evaluations) {
+    PairContacts& c = s_.pairs;
+    const auto n = static_cast<long>(c.size());
     const double dt = s_.settings.time_step;
     const auto& x = s_.particles.position;
     const auto& v = s_.particles.velocity;
     const auto& w = s_.particles.angular_velocity;
     const auto& radius = s_.particles.radius;
     const auto& mass = s_.particles.mass;
-    long evaluations = 0;
-#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= s_.settings.parallel_threshold)
-    for (long c = 0; c < n; ++c) {
-        const std::uint32_t i = s_.pairs.first[c], j = s_.pairs.second[c];
-        ContactHistory& history = s_.pairs.history[c];
+    long local = 0;
+#pragma omp for schedule(static) nowait
+    for (long k = 0; k < n; ++k) {
+        const std::uint32_t i = c.first[k], j = c.second[k];
+        ContactHistory& history = c.history[k];
         const Vec3 d = x[j] - x[i];
         const double reach = radius[i] + radius[j];
         const double dist2 = norm2(d);
         auto clear = [&] {
-            s_.pairs.force_on_first[c] = {};
-            s_.pairs.torque_on_first[c] = {};
-            s_.pairs.torque_on_second[c] = {};
-            s_.pairs.normal_force[c] = 0.0;
-            s_.pairs.overlap[c] = reach - std::sqrt(dist2);
-            s_.pairs.bound_stiffness[c] = 0.0;
-            s_.pairs.elastic_energy[c] = 0.0;
-            s_.pairs.regime[c] = contact::Regime::separated;
+            if (c.regime[k] == contact::Regime::separated) return;  // zero already (invariant)
+            c.force_on_first[k] = {};
+            c.torque_on_first[k] = {};
+            c.torque_on_second[k] = {};
+            c.normal_force[k] = 0.0;
+            c.bound_stiffness[k] = 0.0;
+            c.elastic_energy[k] = 0.0;
+            c.regime[k] = contact::Regime::separated;
         };
         if (history.empty() && dist2 >= reach * reach) {  // the common case: a candidate not touching
+            c.overlap[k] = reach - std::sqrt(dist2);
             clear();
             continue;
         }
-        ++evaluations;
+        ++local;
         const double dist = std::sqrt(dist2);
         const Vec3 normal = d * (1.0 / dist);
         const double overlap = reach - dist;
-        const contact::ContactLaw law = contact::make_contact_law(
-            contact::particle_pair(material_, radius[i], material_, radius[j]), s_.settings.normal_model, material_.rolling);
+        c.overlap[k] = overlap;
+        const contact::ContactLaw law =
+            contact::make_contact_law(same_material_(radius[i], radius[j]), s_.settings.normal_model, material_.rolling);
         if (!history.empty() && contact::history_expired(law.normal, history.normal, overlap, law.history_gap)) {
             history = {};  // DESIGN 1.2: apart by more than g_hist
             clear();
@@ -90,87 +102,111 @@ void Simulation::evaluate_pairs() {
         }
         // Contact point halfway through the overlap: lever arms R − δ/2 from each centre.
         const double lever_i = radius[i] - 0.5 * overlap, lever_j = radius[j] - 0.5 * overlap;
-        ContactKinematics k;
-        k.normal = normal;
-        k.overlap = overlap;
+        ContactKinematics kin;
+        kin.normal = normal;
+        kin.overlap = overlap;
         const Vec3 dv = v[i] - v[j];
-        k.approach_speed = dot(dv, normal);
-        k.slip_increment = (dv + lever_i * cross(w[i], normal) + lever_j * cross(w[j], normal)) * dt;
-        k.relative_angular_velocity = w[i] - w[j];
+        kin.approach_speed = dot(dv, normal);
+        kin.slip_increment = (dv + lever_i * cross(w[i], normal) + lever_j * cross(w[j], normal)) * dt;
+        kin.relative_angular_velocity = w[i] - w[j];
         const double effective_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
-        const ContactOutcome out = evaluate_contact(law, history, k, effective_mass, s_.settings.damping_ratio, dt);
+        const ContactOutcome out = evaluate_contact(law, history, kin, effective_mass, s_.settings.damping_ratio, dt);
         history = out.history;
+        if (out.regime == contact::Regime::separated) {
+            clear();
+            continue;
+        }
         const Vec3 spin = cross(normal, out.tangential_force);
-        s_.pairs.force_on_first[c] = out.force_on_first(normal);
-        s_.pairs.torque_on_first[c] = lever_i * spin + out.rolling_torque;
-        s_.pairs.torque_on_second[c] = lever_j * spin - out.rolling_torque;
-        s_.pairs.normal_force[c] = out.normal_force;
-        s_.pairs.overlap[c] = overlap;
-        s_.pairs.bound_stiffness[c] = out.bound_stiffness;
-        s_.pairs.elastic_energy[c] = out.elastic_energy;
-        s_.pairs.regime[c] = out.regime;
+        c.force_on_first[k] = out.force_on_first(normal);
+        c.torque_on_first[k] = lever_i * spin + out.rolling_torque;
+        c.torque_on_second[k] = lever_j * spin - out.rolling_torque;
+        c.normal_force[k] = out.normal_force;
+        c.bound_stiffness[k] = out.bound_stiffness;
+        c.elastic_energy[k] = out.elastic_energy;
+        c.regime[k] = out.regime;
     }
-    s_.contact_evaluations += evaluations;
+#pragma omp atomic
+    evaluations += local;
 }
 
-void Simulation::sum_particle_forces() {
+// Called by every thread of a team (or outside one), after all pairs are evaluated: sums each
+// particle's contacts in its fixed order, adds its wall contacts and, with `kick`, gives it the
+// second half kick of velocity Verlet. `unstable` becomes the lowest particle index that violates
+// the stability bound (DESIGN 1.7), if `kick` and the check is on. No barrier at the end. A wall
+// contact keeps the same invariant as the pairs: separated ⇒ zero force and energy.
+void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstable) {
     const auto n = static_cast<long>(s_.particles.size());
-    const double dt = s_.settings.time_step;
+    const double dt = s_.settings.time_step, half = 0.5 * dt;
+    const double limit = dt * dt / (0.35 * 0.35);
+    const bool check = kick && s_.settings.check_stability;
     auto& p = s_.particles;
-    long evaluations = 0;
-    // Wall laws depend only on the particle's radius: make them once per particle and step
-    // (cheap next to the pair loop, and free of shared state).
-#pragma omp parallel for schedule(static) reduction(+ : evaluations) if (n >= s_.settings.parallel_threshold)
+    const PairContacts& c = s_.pairs;
+    long local = 0, local_unstable = n;
+    // Wall laws depend only on the particle's radius: made when a particle touches a wall.
+#pragma omp for schedule(static) nowait
     for (long i = 0; i < n; ++i) {
         Vec3 force = p.mass[i] * s_.settings.gravity;
         Vec3 torque{};
         double stiffness = 0.0;
-        for (std::uint32_t e = s_.pairs.particle_offset[i]; e < s_.pairs.particle_offset[i + 1]; ++e) {
-            const std::uint32_t entry = s_.pairs.particle_entry[e];
-            const std::uint32_t c = entry >> 1;
-            if (s_.pairs.regime[c] == contact::Regime::separated) continue;
+        for (std::uint32_t e = c.particle_offset[i]; e < c.particle_offset[i + 1]; ++e) {
+            const std::uint32_t entry = c.particle_entry[e];
+            const std::uint32_t k = entry >> 1;
+            if (c.regime[k] == contact::Regime::separated) continue;
             if (entry & 1u) {
-                force += s_.pairs.force_on_first[c];
-                torque += s_.pairs.torque_on_first[c];
+                force += c.force_on_first[k];
+                torque += c.torque_on_first[k];
             } else {
-                force -= s_.pairs.force_on_first[c];
-                torque += s_.pairs.torque_on_second[c];
+                force -= c.force_on_first[k];
+                torque += c.torque_on_second[k];
             }
-            stiffness += s_.pairs.bound_stiffness[c];
+            stiffness += c.bound_stiffness[k];
         }
         for (int wi = 0; wi < wall_count; ++wi) {
             WallContacts& wc = s_.wall[wi];
             const Wall wall = static_cast<Wall>(wi);
             ContactHistory& history = wc.history[i];
-            wc.force[i] = {};
-            wc.normal_force[i] = 0.0;
-            wc.elastic_energy[i] = 0.0;
-            wc.regime[i] = contact::Regime::separated;
-            if (!s_.walls.is_on(wall)) continue;
+            auto clear = [&] {
+                if (wc.regime[i] == contact::Regime::separated) return;  // zero already (invariant)
+                wc.force[i] = {};
+                wc.normal_force[i] = 0.0;
+                wc.elastic_energy[i] = 0.0;
+                wc.regime[i] = contact::Regime::separated;
+            };
+            if (!s_.walls.is_on(wall)) {
+                clear();
+                continue;
+            }
             const WallGeometry g = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]);
             wc.overlap[i] = g.overlap;
-            if (history.empty() && g.overlap <= 0.0) continue;
-            ++evaluations;
+            if (g.overlap <= 0.0 && history.empty()) {
+                clear();
+                continue;
+            }
+            ++local;
             const contact::PairProperties props = wall == Wall::die
                                                       ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
                                                       : contact::particle_flat_wall(material_, p.radius[i]);
             const contact::ContactLaw law = contact::make_contact_law(props, s_.settings.normal_model, material_.rolling);
             if (!history.empty() && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap)) {
                 history = {};
+                clear();
                 continue;
             }
             // A rigid wall: the contact point is on its surface, R − δ from the centre.
             const double lever = p.radius[i] - g.overlap;
-            ContactKinematics k;
-            k.normal = g.normal;
-            k.overlap = g.overlap;
+            ContactKinematics kin;
+            kin.normal = g.normal;
+            kin.overlap = g.overlap;
             const Vec3 dv = p.velocity[i] - g.wall_velocity;
-            k.approach_speed = dot(dv, g.normal);
-            k.slip_increment = (dv + lever * cross(p.angular_velocity[i], g.normal)) * dt;
-            k.relative_angular_velocity = p.angular_velocity[i];
-            const ContactOutcome out = evaluate_contact(law, history, k, p.mass[i], s_.settings.damping_ratio, dt);
+            kin.approach_speed = dot(dv, g.normal);
+            kin.slip_increment = (dv + lever * cross(p.angular_velocity[i], g.normal)) * dt;
+            kin.relative_angular_velocity = p.angular_velocity[i];
+            const ContactOutcome out = evaluate_contact(law, history, kin, p.mass[i], s_.settings.damping_ratio, dt);
             history = out.history;
-            if (out.regime == contact::Regime::separated) continue;
+            if (out.regime == contact::Regime::separated) {
+                clear();
+                continue;
+            }
             const Vec3 f = out.force_on_first(g.normal);
             force += f;
             torque += lever * cross(g.normal, out.tangential_force) + out.rolling_torque;
@@ -182,20 +218,44 @@ void Simulation::sum_particle_forces() {
         }
         p.force[i] = force;
         p.torque[i] = torque;
-        s_.stability_ratio[i] = stiffness > 0.0 ? p.mass[i] / stiffness : std::numeric_limits<double>::infinity();
+        const double ratio = stiffness > 0.0 ? p.mass[i] / stiffness : std::numeric_limits<double>::infinity();
+        s_.stability_ratio[i] = ratio;
+        if (kick) {
+            p.velocity[i] += (half / p.mass[i]) * force;
+            p.angular_velocity[i] += (half / p.inertia[i]) * torque;
+            if (check && !(ratio >= limit) && i < local_unstable) local_unstable = i;  // NaN too
+        }
     }
-    s_.contact_evaluations += evaluations;
-    // Serial sums in particle order: the same bits for every thread count.
+#pragma omp atomic
+    evaluations += local;
+    if (local_unstable < n) {
+#pragma omp critical(granpress_dem_unstable)
+        unstable = std::min(unstable, local_unstable);
+    }
+}
+
+// Serial sums in particle order: the same bits for every thread count. A particle off the wall
+// adds +0.0, which changes no sum (every normal force is ≥ 0 and the sum starts at +0.0), so it
+// is skipped.
+void Simulation::sum_wall_forces() {
     for (int wi = 0; wi < wall_count; ++wi) {
         double sum = 0.0;
-        for (double f : s_.wall[wi].normal_force) sum += f;
+        for (double f : s_.wall[wi].normal_force)
+            if (f != 0.0) sum += f;
         s_.wall_force[wi] = sum;
     }
 }
 
 void Simulation::compute_forces() {
-    evaluate_pairs();
-    sum_particle_forces();
+    long evaluations = 0, unstable = static_cast<long>(s_.particles.size());
+#pragma omp parallel if (threaded())
+    {
+        evaluate_pairs(evaluations);
+#pragma omp barrier
+        sum_particle_forces(false, evaluations, unstable);
+    }
+    s_.contact_evaluations += evaluations;
+    sum_wall_forces();
 }
 
 double Simulation::stable_time_step() const {
@@ -204,28 +264,27 @@ double Simulation::stable_time_step() const {
     return 0.35 * std::sqrt(ratio);  // DESIGN 1.7
 }
 
-void Simulation::check_stability() const {
+void Simulation::throw_unstable(std::size_t i) const {
     const double dt = s_.settings.time_step;
-    const double limit = dt * dt / (0.35 * 0.35);
-    for (std::size_t i = 0; i < s_.stability_ratio.size(); ++i) {
-        if (s_.stability_ratio[i] >= limit) continue;
-        const double safe = stable_time_step();
-        throw NumericalError(fmt::format(
-            "unstable: at step {} (t = {:.6g} s) particle {} (radius {:.4g} m, contact springs sum(kn + 3.5 kt) = "
-            "{:.4g} N/m) allows at most 0.35*sqrt(m/sum) = {:.4g} s, but the time step is {:.4g} s (DESIGN 1.7); "
-            "a safe time step for this bed is <= {:.4g} s: lower [dem] time_step_factor by a factor {:.2f} or more, "
-            "or raise density_scaling",
-            s_.steps, s_.time, i, s_.particles.radius[i], s_.particles.mass[i] / s_.stability_ratio[i],
-            0.35 * std::sqrt(s_.stability_ratio[i]), dt, 0.9 * safe, dt / (0.9 * safe)));
-    }
+    const double safe = stable_time_step();
+    throw NumericalError(fmt::format(
+        "unstable: at step {} (t = {:.6g} s) particle {} (radius {:.4g} m, contact springs sum(kn + 3.5 kt) = "
+        "{:.4g} N/m) allows at most 0.35*sqrt(m/sum) = {:.4g} s, but the time step is {:.4g} s (DESIGN 1.7); "
+        "a safe time step for this bed is <= {:.4g} s: lower [dem] time_step_factor by a factor {:.2f} or more, "
+        "or raise density_scaling",
+        s_.steps, s_.time, i, s_.particles.radius[i], s_.particles.mass[i] / s_.stability_ratio[i],
+        0.35 * std::sqrt(s_.stability_ratio[i]), dt, 0.9 * safe, dt / (0.9 * safe)));
 }
 
+// Two parallel regions per step: the first half kick and drift (whose largest drift decides the
+// rebuild, itself threaded), then the forces and the second half kick. Every sum over contacts
+// runs in one fixed order, so the result is bitwise the same for any thread count.
 void Simulation::step() {
     const double dt = s_.settings.time_step, half = 0.5 * dt;
     auto& p = s_.particles;
     const auto n = static_cast<long>(p.size());
     double drift2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : drift2) if (n >= s_.settings.parallel_threshold)
+#pragma omp parallel for schedule(static) reduction(max : drift2) if (threaded())
     for (long i = 0; i < n; ++i) {
         p.velocity[i] += (half / p.mass[i]) * p.force[i];
         p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
@@ -241,14 +300,17 @@ void Simulation::step() {
     const double trigger = 0.5 * s_.settings.skin;
     if (drift2 > trigger * trigger || (s_.settings.rebuild_every > 0 && s_.steps % s_.settings.rebuild_every == 0))
         rebuild_neighbours();
-    compute_forces();
-    s_.punch_work += 0.5 * (upper_force_before + wall_force(Wall::upper_punch)) * (-punch_step);
-#pragma omp parallel for schedule(static) if (n >= s_.settings.parallel_threshold)
-    for (long i = 0; i < n; ++i) {
-        p.velocity[i] += (half / p.mass[i]) * p.force[i];
-        p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+    long evaluations = 0, unstable = n;
+#pragma omp parallel if (threaded())
+    {
+        evaluate_pairs(evaluations);
+#pragma omp barrier
+        sum_particle_forces(true, evaluations, unstable);
     }
-    if (s_.settings.check_stability) check_stability();
+    s_.contact_evaluations += evaluations;
+    sum_wall_forces();
+    s_.punch_work += 0.5 * (upper_force_before + wall_force(Wall::upper_punch)) * (-punch_step);
+    if (unstable < n) throw_unstable(static_cast<std::size_t>(unstable));
 }
 
 namespace {

@@ -4,6 +4,7 @@
 // particle in one fixed order, so a run is bitwise the same for any thread count. No I/O.
 #include <cstddef>
 
+#include "granpress/contact/same_material_pairs.hpp"
 #include "granpress/dem/simulation_state.hpp"
 
 namespace granpress::dem {
@@ -53,11 +54,14 @@ public:
     double gravitational_energy() const; // −Σ m g·x
 
 private:
-    void evaluate_pairs();
-    void sum_particle_forces();
-    void check_stability() const;
+    bool threaded() const;  // split the loops between the OpenMP threads
+    void evaluate_pairs(long& evaluations);
+    void sum_particle_forces(bool kick, long& evaluations, long& unstable);
+    void sum_wall_forces();
+    [[noreturn]] void throw_unstable(std::size_t particle) const;
 
     Material material_;
+    contact::SameMaterialPairs same_material_;  // the pair properties of material_ with material_
     SimulationState s_;
 };
 
