@@ -2,7 +2,9 @@
 // materials, radii and loading depths.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "granpress/contact/contact_law.hpp"
 #include "granpress/contact/overlap_path.hpp"
@@ -185,4 +187,35 @@ TEST_CASE("A cap at the yield overlap is plain Hertz, no cap is the original law
     pair.max_plastic_overlap = 1e9;
     const auto far_cap = make_normal_law(pair, NormalModel::thornton_ning_capped);
     REQUIRE(load_to(far_cap, 50 * original.yield_overlap).force == load_to(original, 50 * original.yield_overlap).force);
+}
+
+TEST_CASE("normal_force_of gives evaluate_normal's force bit for bit on every branch", "[contact]") {
+    // Random load-unload-reload paths through elastic, plastic, unloading and capped points: the
+    // force from the returned history and regime is the force evaluate_normal returned.
+    test::RandomMaterials random;
+    long points = 0;
+    std::array<long, 5> seen{};
+    for (int c = 0; c < 100; ++c) {
+        const Material m = random.material();
+        const double r1 = random.radius(), r2 = random.radius();
+        for (NormalModel model : {NormalModel::hertz, NormalModel::thornton_ning, NormalModel::thornton_ning_capped}) {
+            const NormalLaw law = make_normal_law(particle_pair(m, r1, m, r2), model);
+            const double scale = model == NormalModel::hertz ? 1e-3 * std::min(r1, r2) : law.yield_overlap;
+            const double deep = std::isfinite(law.max_plastic_overlap) ? 2.0 * law.max_plastic_overlap : 40.0 * scale;
+            std::vector<double> waypoints{0.0};
+            for (int k = 0; k < 6; ++k) waypoints.push_back(random.uniform(-0.2, 1.0) * deep);
+            NormalHistory h;
+            auto visit = [&](double overlap) {
+                const NormalState s = evaluate_normal(law, overlap, h);
+                h = s.history;
+                REQUIRE(normal_force_of(law, overlap, s.history, s.regime) == s.force);
+                ++seen[static_cast<std::size_t>(s.regime)];
+                ++points;
+            };
+            for (std::size_t w = 1; w < waypoints.size(); ++w)
+                for (int k = 1; k <= 200; ++k) visit(waypoints[w - 1] + (waypoints[w] - waypoints[w - 1]) * k / 200);
+        }
+    }
+    CHECK(points == 100 * 3 * 6 * 200);
+    for (long n : seen) CHECK(n > 100);  // every regime was visited
 }

@@ -11,6 +11,8 @@
 #include <random>
 #include <unistd.h>
 
+#include <fmt/format.h>
+
 #include "granpress/io/checkpoint.hpp"
 #include "granpress/io/crc32.hpp"
 #include "input_error_message.hpp"
@@ -110,17 +112,12 @@ DemCheckpoint sample_checkpoint() {
     s.pairs.torque_on_first = f.vecs(m);
     s.pairs.torque_on_second = f.vecs(m);
     s.pairs.normal_force = f.numbers(m);
-    s.pairs.overlap = f.numbers(m);
     s.pairs.bound_stiffness = f.numbers(m);
-    s.pairs.elastic_energy = f.numbers(m);
     s.pairs.regime = f.regimes(m);
     for (auto& w : s.wall) {
         w.history.resize(n);
         for (auto& h : w.history) h = f.history();
-        w.force = f.vecs(n);
         w.normal_force = f.numbers(n);
-        w.overlap = f.numbers(n);
-        w.elastic_energy = f.numbers(n);
         w.regime = f.regimes(n);
     }
     s.position_at_rebuild = f.vecs(n);
@@ -227,9 +224,10 @@ TEST_CASE("a damaged, truncated, foreign or other-version checkpoint is refused 
     }
     SECTION("another format version") {
         std::string future = bytes;
-        future[8] = 2;
-        CHECK_THAT(message(future), Catch::Contains("checkpoint format version 2; this granpress"));
-        CHECK_THAT(message(future), Catch::Contains("reads version 1 only"));
+        future[8] = static_cast<char>(checkpoint_format_version + 1);
+        CHECK_THAT(message(future), Catch::Contains(fmt::format("checkpoint format version {}; this granpress",
+                                                                checkpoint_format_version + 1)));
+        CHECK_THAT(message(future), Catch::Contains(fmt::format("reads version {} only", checkpoint_format_version)));
     }
     SECTION("not a checkpoint") {
         CHECK_THAT(message("[die]\ndiameter = \"4 mm\"\nparticle_count = 500\n"), Catch::Contains("not a granpress checkpoint"));

@@ -123,6 +123,24 @@ inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const N
     return detail::on_branch(law, h.branch, overlap, regime, h);
 }
 
+// The force of the point that evaluate_normal returned (its overlap, updated history and regime),
+// without deciding the branch again: the same doubles as that NormalState::force (tested bit for
+// bit), for outputs computed after the step from what the engine keeps.
+inline double normal_force_of(const NormalLaw& law, double overlap, const NormalHistory& history, Regime regime) {
+    switch (regime) {
+    case Regime::elastic: {  // seed eq. 1, as in evaluate_normal
+        const double a = std::sqrt(law.effective_radius * overlap);
+        const double stiffness = 2.0 * law.effective_modulus * a;
+        return (2.0 / 3.0) * stiffness * overlap;
+    }
+    case Regime::plastic: return law.yield_force + law.plastic_stiffness * (overlap - law.yield_overlap);  // seed eq. 3
+    case Regime::unloading:
+    case Regime::capped: return detail::on_branch(law, history.branch, overlap, regime, history).force;
+    case Regime::separated: return 0.0;
+    }
+    return 0.0;
+}
+
 // The overlap at which the deformed surfaces touch (0 for a contact that never yielded).
 inline double touching_overlap(const NormalLaw& law, const NormalHistory& h) {
     return h.max_overlap > law.yield_overlap ? h.branch.plastic_overlap : 0.0;

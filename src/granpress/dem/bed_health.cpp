@@ -33,19 +33,21 @@ void check_bed_health(const Simulation& sim, double energy_supplied, double ener
     for (std::size_t k = 0; k < c.size(); ++k) {
         const std::uint32_t i = c.first[k], j = c.second[k];
         const double smaller = std::min(p.radius[i], p.radius[j]);
-        if (c.overlap[k] > smaller)
+        const double overlap = sim.pair_overlap(k);
+        if (overlap > smaller)
             throw NumericalError(fmt::format(
                 "diverged {}: particles {} and {} overlap by {:.4g} m, more than the smaller radius {:.4g} m (the "
                 "spheres passed through each other); {}, or lower the punch speed",
-                where(), i, j, c.overlap[k], smaller, smaller_step));
+                where(), i, j, overlap, smaller, smaller_step));
     }
     for (int w = 0; w < wall_count; ++w) {
-        const auto& overlap = sim.wall_contacts(static_cast<Wall>(w)).overlap;
-        for (std::size_t i = 0; i < overlap.size(); ++i)
-            if (overlap[i] > p.radius[i])
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const double overlap = sim.wall_overlap(static_cast<Wall>(w), i);
+            if (overlap > p.radius[i])
                 throw NumericalError(fmt::format("diverged {}: particle {} overlaps a wall by {:.4g} m, more than its "
                                                  "radius {:.4g} m; {}, or lower the punch speed",
-                                                 where(), i, overlap[i], p.radius[i], smaller_step));
+                                                 where(), i, overlap, p.radius[i], smaller_step));
+        }
     }
     // Contacts store or dissipate energy, never create it: more kinetic energy than was supplied
     // (with a factor 2 for the integrator's O(dt²) fluctuation) means the integration is unstable.

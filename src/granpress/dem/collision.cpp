@@ -45,7 +45,7 @@ CollisionResult simulate_collision(const Material& material, const CollisionSpec
         return p;
     };
     auto overlap_now = [&] {
-        return spec.against_wall ? sim.wall_contacts(Wall::lower_punch).overlap[0] : sim.pairs().overlap[0];
+        return spec.against_wall ? sim.wall_overlap(Wall::lower_punch, 0) : sim.pair_overlap(0);
     };
     auto history_now = [&] {
         return spec.against_wall ? sim.wall_contacts(Wall::lower_punch).history[0] : sim.pairs().history[0];

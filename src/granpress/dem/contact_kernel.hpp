@@ -42,6 +42,17 @@ struct ContactOutcome {
     Vec3 force_on_first(const Vec3& n) const { return tangential_force - normal_force * n; }
 };
 
+// Recoverable energy of a touching contact from the normal law's force F at overlap δ and the
+// updated history: the Hertz-type branch through the current point holds W = (2/5) F (δ − δ0), δ0
+// its touching overlap (DESIGN 1.2); the tangential spring holds |Ft|²/(2 kt).
+inline double contact_elastic_energy(const contact::NormalLaw& law, double law_force, double overlap,
+                                     const ContactHistory& history) {
+    double energy = 0.4 * law_force * (overlap - contact::touching_overlap(law, history.normal));
+    const double kt = history.tangential.stiffness;
+    if (kt > 0.0) energy += 0.5 * norm2(history.tangential.force) / kt;
+    return energy;
+}
+
 // Solid spheres: m R²/I = 5/2, so the rotational term of DESIGN 1.7's bound is (1 + 5/2) kt.
 inline constexpr double sphere_rotation_factor = 3.5;
 
@@ -77,13 +88,8 @@ inline ContactOutcome evaluate_contact(const contact::ContactLaw& law, const Con
         out.rolling_torque = r.torque;
         out.history.rolling = r.history;
     }
-    const double kt = t.history.stiffness;
-    out.bound_stiffness = kn_elastic + sphere_rotation_factor * kt;
-    // Hertz-type branch through the current point: W = (2/5) F (δ − δ0), δ0 its touching overlap
-    // (DESIGN 1.2); the tangential spring holds |Ft|²/(2 kt).
-    const double touching = contact::touching_overlap(law.normal, s.history);
-    out.elastic_energy = 0.4 * s.force * (k.overlap - touching);
-    if (kt > 0.0) out.elastic_energy += 0.5 * norm2(t.force) / kt;
+    out.bound_stiffness = kn_elastic + sphere_rotation_factor * t.history.stiffness;
+    out.elastic_energy = contact_elastic_energy(law.normal, s.force, k.overlap, out.history);
     return out;
 }
 

@@ -4,12 +4,22 @@ namespace granpress::dem {
 
 void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
                            std::size_t particle_count) {
+    // Sorted merge of the old store with the new candidate list, counted first so that the
+    // store holds exactly what it uses (issue 4: heap per particle).
+    std::size_t kept = 0;
+    {
+        std::size_t o = 0;
+        for (const auto& [i, j] : pairs) {
+            for (; o < first.size() && std::pair{first[o], second[o]} < std::pair{i, j}; ++o) kept += !history[o].empty();
+            if (o < first.size() && first[o] == i && second[o] == j) ++o;
+        }
+        for (; o < first.size(); ++o) kept += !history[o].empty();
+    }
     std::vector<std::uint32_t> new_first, new_second;
     std::vector<ContactHistory> new_history;
-    new_first.reserve(pairs.size() + first.size() / 8);
-    new_second.reserve(new_first.capacity());
-    new_history.reserve(new_first.capacity());
-    // Sorted merge of the old store with the new candidate list.
+    new_first.reserve(pairs.size() + kept);
+    new_second.reserve(pairs.size() + kept);
+    new_history.reserve(pairs.size() + kept);
     std::size_t o = 0;
     auto keep_old = [&](std::size_t k) {
         new_first.push_back(first[k]);
@@ -40,9 +50,7 @@ void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint3
     torque_on_first.assign(n, {});
     torque_on_second.assign(n, {});
     normal_force.assign(n, 0.0);
-    overlap.assign(n, 0.0);
     bound_stiffness.assign(n, 0.0);
-    elastic_energy.assign(n, 0.0);
     regime.assign(n, contact::Regime::separated);
 
     particle_offset.assign(particle_count + 1, 0);

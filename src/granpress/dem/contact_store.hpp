@@ -14,9 +14,11 @@ namespace granpress::dem {
 struct PairContacts {
     std::vector<std::uint32_t> first, second;  // i < j
     std::vector<ContactHistory> history;
-    // Outcome of the last evaluation (zero for pairs not touching).
+    // Outcome of the last evaluation (zero for pairs not touching). The overlap and the elastic
+    // energy are not stored: Simulation::pair_overlap and elastic_energy give them from the
+    // positions, histories and regimes, with the engine's own arithmetic (issue 4: heap).
     std::vector<Vec3> force_on_first, torque_on_first, torque_on_second;
-    std::vector<double> normal_force, overlap, bound_stiffness, elastic_energy;
+    std::vector<double> normal_force, bound_stiffness;
     std::vector<contact::Regime> regime;
 
     // Per-particle lists of (contact, is_first), each in increasing contact order, so that every

@@ -14,9 +14,9 @@ double estimated_memory_bytes(long particle_count) {
     constexpr double growth = 2.0;
     constexpr double particle_bytes = 6 * sizeof(Vec3) + 4 * sizeof(double);  // fields + rebuild reference + stability
     constexpr double wall_bytes =
-        wall_count * (sizeof(ContactHistory) + sizeof(Vec3) + 3 * sizeof(double) + sizeof(contact::Regime));
+        wall_count * (sizeof(ContactHistory) + sizeof(double) + sizeof(contact::Regime));
     constexpr double pair_bytes = 2 * sizeof(std::uint32_t) + sizeof(ContactHistory) + 3 * sizeof(Vec3) +
-                                  4 * sizeof(double) + sizeof(contact::Regime) + 2 * sizeof(std::uint32_t);
+                                  2 * sizeof(double) + sizeof(contact::Regime) + 2 * sizeof(std::uint32_t);
     // The neighbour search's temporaries (pair list, cell of each granule, members) and the
     // copies a run keeps (the filled bed and the reference positions of the contacts' output).
     constexpr double rebuild_bytes = pairs_per_particle * 2 * sizeof(std::uint32_t) + sizeof(long) + sizeof(std::uint32_t);

@@ -14,10 +14,7 @@ namespace {
 
 void resize_walls(WallContacts& w, std::size_t n) {
     w.history.assign(n, {});
-    w.force.assign(n, {});
     w.normal_force.assign(n, 0.0);
-    w.overlap.assign(n, 0.0);
-    w.elastic_energy.assign(n, 0.0);
     w.regime.assign(n, contact::Regime::separated);
 }
 
@@ -80,19 +77,16 @@ void Simulation::evaluate_pairs(long& evaluations) {
             c.torque_on_second[k] = {};
             c.normal_force[k] = 0.0;
             c.bound_stiffness[k] = 0.0;
-            c.elastic_energy[k] = 0.0;
             c.regime[k] = contact::Regime::separated;
         };
         if (history.empty() && dist2 >= reach * reach) {  // the common case: a candidate not touching
-            c.overlap[k] = reach - std::sqrt(dist2);
             clear();
             continue;
         }
         ++local;
         const double dist = std::sqrt(dist2);
         const Vec3 normal = d * (1.0 / dist);
-        const double overlap = reach - dist;
-        c.overlap[k] = overlap;
+        const double overlap = reach - dist;  // as pair_overlap()
         const contact::ContactLaw law =
             contact::make_contact_law(same_material_(radius[i], radius[j]), s_.settings.normal_model, material_.rolling);
         if (!history.empty() && contact::history_expired(law.normal, history.normal, overlap, law.history_gap)) {
@@ -122,7 +116,6 @@ void Simulation::evaluate_pairs(long& evaluations) {
         c.torque_on_second[k] = lever_j * spin - out.rolling_torque;
         c.normal_force[k] = out.normal_force;
         c.bound_stiffness[k] = out.bound_stiffness;
-        c.elastic_energy[k] = out.elastic_energy;
         c.regime[k] = out.regime;
     }
 #pragma omp atomic
@@ -167,9 +160,7 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
             ContactHistory& history = wc.history[i];
             auto clear = [&] {
                 if (wc.regime[i] == contact::Regime::separated) return;  // zero already (invariant)
-                wc.force[i] = {};
                 wc.normal_force[i] = 0.0;
-                wc.elastic_energy[i] = 0.0;
                 wc.regime[i] = contact::Regime::separated;
             };
             if (!s_.walls.is_on(wall)) {
@@ -177,7 +168,6 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
                 continue;
             }
             const WallGeometry g = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]);
-            wc.overlap[i] = g.overlap;
             if (g.overlap <= 0.0 && history.empty()) {
                 clear();
                 continue;
@@ -207,13 +197,11 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
                 clear();
                 continue;
             }
-            const Vec3 f = out.force_on_first(g.normal);
+            const Vec3 f = out.force_on_first(g.normal);  // as wall_contact_force()
             force += f;
             torque += lever * cross(g.normal, out.tangential_force) + out.rolling_torque;
             stiffness += out.bound_stiffness;
-            wc.force[i] = f;
             wc.normal_force[i] = out.normal_force;
-            wc.elastic_energy[i] = out.elastic_energy;
             wc.regime[i] = out.regime;
         }
         p.force[i] = force;
@@ -256,6 +244,26 @@ void Simulation::compute_forces() {
     }
     s_.contact_evaluations += evaluations;
     sum_wall_forces();
+}
+
+double Simulation::pair_overlap(std::size_t k) const {
+    const std::uint32_t i = s_.pairs.first[k], j = s_.pairs.second[k];
+    const auto& x = s_.particles.position;
+    const auto& radius = s_.particles.radius;
+    return (radius[i] + radius[j]) - std::sqrt(norm2(x[j] - x[i]));
+}
+
+double Simulation::wall_overlap(Wall w, std::size_t i) const {
+    if (!s_.walls.is_on(w)) return 0.0;
+    return wall_geometry(s_.walls, w, s_.particles.position[i], s_.particles.radius[i]).overlap;
+}
+
+// The contact's tangential force is its spring, kept in the history (ContactOutcome::history).
+Vec3 Simulation::wall_contact_force(Wall w, std::size_t i) const {
+    const WallContacts& wc = s_.wall[static_cast<int>(w)];
+    if (!s_.walls.is_on(w) || wc.regime[i] == contact::Regime::separated) return {};
+    const WallGeometry g = wall_geometry(s_.walls, w, s_.particles.position[i], s_.particles.radius[i]);
+    return wc.history[i].tangential.force - wc.normal_force[i] * g.normal;
 }
 
 double Simulation::stable_time_step() const {
@@ -322,12 +330,11 @@ std::size_t Simulation::memory_bytes() const {
     std::size_t b = bytes(p.position) + bytes(p.velocity) + bytes(p.angular_velocity) + bytes(p.force) +
                     bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia);
     for (const auto& w : s_.wall)
-        b += bytes(w.history) + bytes(w.force) + bytes(w.normal_force) + bytes(w.overlap) + bytes(w.elastic_energy) +
-             bytes(w.regime);
+        b += bytes(w.history) + bytes(w.normal_force) + bytes(w.regime);
     const auto& c = s_.pairs;
     b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.force_on_first) + bytes(c.torque_on_first) +
-         bytes(c.torque_on_second) + bytes(c.normal_force) + bytes(c.overlap) + bytes(c.bound_stiffness) +
-         bytes(c.elastic_energy) + bytes(c.regime) + bytes(c.particle_offset) + bytes(c.particle_entry);
+         bytes(c.torque_on_second) + bytes(c.normal_force) + bytes(c.bound_stiffness) +
+         bytes(c.regime) + bytes(c.particle_offset) + bytes(c.particle_entry);
     return b + bytes(s_.position_at_rebuild) + bytes(s_.stability_ratio);
 }
 
@@ -341,9 +348,32 @@ double Simulation::kinetic_energy() const {
 
 double Simulation::elastic_energy() const {
     double e = 0.0;
-    for (double v : s_.pairs.elastic_energy) e += v;
-    for (const auto& w : s_.wall)
-        for (double v : w.elastic_energy) e += v;
+    // The energies evaluate_contact gave, in the order of the stored arrays they replace: pairs,
+    // then each wall's particles. A separated contact holds none (adding its +0.0 changes nothing).
+    const auto& p = s_.particles;
+    const PairContacts& c = s_.pairs;
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        if (c.regime[k] == contact::Regime::separated) continue;
+        const contact::NormalLaw law =
+            contact::make_normal_law(same_material_(p.radius[c.first[k]], p.radius[c.second[k]]), s_.settings.normal_model);
+        const double overlap = pair_overlap(k);
+        e += contact_elastic_energy(law, contact::normal_force_of(law, overlap, c.history[k].normal, c.regime[k]), overlap,
+                                    c.history[k]);
+    }
+    for (int wi = 0; wi < wall_count; ++wi) {
+        const Wall wall = static_cast<Wall>(wi);
+        const WallContacts& wc = s_.wall[wi];
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (wc.regime[i] == contact::Regime::separated) continue;
+            const contact::PairProperties props = wall == Wall::die
+                                                      ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
+                                                      : contact::particle_flat_wall(material_, p.radius[i]);
+            const contact::NormalLaw law = contact::make_normal_law(props, s_.settings.normal_model);
+            const double overlap = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]).overlap;
+            e += contact_elastic_energy(law, contact::normal_force_of(law, overlap, wc.history[i].normal, wc.regime[i]),
+                                        overlap, wc.history[i]);
+        }
+    }
     return e;
 }
 

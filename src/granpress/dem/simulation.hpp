@@ -41,6 +41,13 @@ public:
 
     // Sum of the normal forces the particles exert on a wall, N (compression positive).
     double wall_force(Wall w) const { return s_.wall_force[static_cast<int>(w)]; }
+    // Of the last force evaluation, bit for bit what the engine used (the positions have not moved
+    // since): the overlap R_i + R_j − |x_j − x_i| of candidate pair k (negative when apart) ...
+    double pair_overlap(std::size_t k) const;
+    // ... a particle's overlap with a wall (0 when the wall is off) and the force that wall's
+    // contact exerts on it (zero when apart).
+    double wall_overlap(Wall w, std::size_t particle) const;
+    Vec3 wall_contact_force(Wall w, std::size_t particle) const;
     // Work done by the upper punch on the bed since the start, J.
     double punch_work() const { return s_.punch_work; }
     // min_i 0.35 √(m_i / Σ_c (kn + 3.5 kt)) of the last force evaluation (∞ without contacts).

@@ -29,12 +29,12 @@ struct EngineSettings {
     long parallel_threshold = 2048;
 };
 
-// Contact quantities of one sphere against one wall, per particle.
+// Contact quantities of one sphere against one wall, per particle. The overlap, the force on the
+// particle and the elastic energy are not stored: Simulation::wall_overlap, wall_contact_force and
+// elastic_energy give them from the position and the history with the engine's own arithmetic.
 struct WallContacts {
     std::vector<ContactHistory> history;
-    std::vector<Vec3> force;            // on the particle
     std::vector<double> normal_force;   // pushes particle and wall apart
-    std::vector<double> overlap, elastic_energy;
     std::vector<contact::Regime> regime;
 };
 

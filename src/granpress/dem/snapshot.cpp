@@ -41,7 +41,7 @@ ParticleSnapshot take_particle_snapshot(const Simulation& sim) {
         if (!(c.normal_force[k] > 0.0) && c.regime[k] == contact::Regime::separated) continue;
         const std::uint32_t i = c.first[k], j = c.second[k];
         const Vec3 normal = unit(p.position[j] - p.position[i]);
-        const double overlap = c.overlap[k];
+        const double overlap = sim.pair_overlap(k);
         if (c.normal_force[k] > 0.0) {
             ++s.coordination[i];
             ++s.coordination[j];
@@ -60,7 +60,7 @@ ParticleSnapshot take_particle_snapshot(const Simulation& sim) {
             if (!(wc.normal_force[i] > 0.0)) continue;
             const WallGeometry g = wall_geometry(sim.walls(), wall, p.position[i], p.radius[i]);
             s.max_overlap_ratio[i] = std::max(s.max_overlap_ratio[i], g.overlap / p.radius[i]);
-            add_dyad(s.stress[i], wc.force[i], (p.radius[i] - g.overlap) * g.normal, -1.0 / volume[i]);
+            add_dyad(s.stress[i], sim.wall_contact_force(wall, i), (p.radius[i] - g.overlap) * g.normal, -1.0 / volume[i]);
         }
     }
     return s;
@@ -81,7 +81,7 @@ std::vector<ContactRecord> contact_records(const Simulation& sim, const Referenc
         r.initial_distance = norm(d0);
         r.initial_cos = std::abs(d0.z) / r.initial_distance;
         r.current_cos = std::abs(d.z) / norm(d);
-        r.overlap = c.overlap[k];
+        r.overlap = sim.pair_overlap(k);
         r.max_overlap = c.history[k].normal.max_overlap;
         r.normal_force = c.normal_force[k];
         const Vec3 n = d * (1.0 / norm(d));
@@ -108,7 +108,7 @@ std::vector<ContactRecord> contact_records(const Simulation& sim, const Referenc
             r.overlap = g.overlap;
             r.max_overlap = wc.history[i].normal.max_overlap;
             r.normal_force = wc.normal_force[i];
-            const Vec3 f = wc.force[i];
+            const Vec3 f = sim.wall_contact_force(wall, i);
             r.tangential_force = norm(f - dot(f, g.normal) * g.normal);
             r.regime = wc.regime[i];
             out.push_back(r);

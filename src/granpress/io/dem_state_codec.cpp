@@ -12,9 +12,9 @@ static_assert(sizeof(dem::ContactHistory) == 80);
 static_assert(sizeof(dem::EngineSettings) == 80);
 static_assert(sizeof(dem::DieWalls) == 40);
 static_assert(sizeof(dem::Particles) == 8 * 24);
-static_assert(sizeof(dem::PairContacts) == 13 * 24);
-static_assert(sizeof(dem::WallContacts) == 6 * 24);
-static_assert(sizeof(dem::SimulationState) == 80 + 40 + 8 * 24 + 13 * 24 + 3 * 6 * 24 + 2 * 24 + 3 * 8 + 5 * 8);
+static_assert(sizeof(dem::PairContacts) == 11 * 24);
+static_assert(sizeof(dem::WallContacts) == 3 * 24);
+static_assert(sizeof(dem::SimulationState) == 80 + 40 + 8 * 24 + 11 * 24 + 3 * 3 * 24 + 2 * 24 + 3 * 8 + 5 * 8);
 
 void put_regimes(ByteWriter& w, const std::vector<contact::Regime>& v) {
     put_seq(w, v, [](ByteWriter& o, contact::Regime g) { o.u8(static_cast<std::uint8_t>(g)); });
@@ -83,7 +83,7 @@ void put_pairs(ByteWriter& w, const dem::PairContacts& c) {
     put_indices(w, c.second);
     put_histories(w, c.history);
     for (const auto* v : {&c.force_on_first, &c.torque_on_first, &c.torque_on_second}) put_vec3s(w, *v);
-    for (const auto* v : {&c.normal_force, &c.overlap, &c.bound_stiffness, &c.elastic_energy}) put_doubles(w, *v);
+    for (const auto* v : {&c.normal_force, &c.bound_stiffness}) put_doubles(w, *v);
     put_regimes(w, c.regime);
     put_indices(w, c.particle_offset);
     put_indices(w, c.particle_entry);
@@ -93,7 +93,7 @@ void get_pairs(ByteReader& r, dem::PairContacts& c) {
     get_indices(r, c.second);
     get_histories(r, c.history);
     for (auto* v : {&c.force_on_first, &c.torque_on_first, &c.torque_on_second}) get_vec3s(r, *v);
-    for (auto* v : {&c.normal_force, &c.overlap, &c.bound_stiffness, &c.elastic_energy}) get_doubles(r, *v);
+    for (auto* v : {&c.normal_force, &c.bound_stiffness}) get_doubles(r, *v);
     get_regimes(r, c.regime);
     get_indices(r, c.particle_offset);
     get_indices(r, c.particle_entry);
@@ -101,14 +101,12 @@ void get_pairs(ByteReader& r, dem::PairContacts& c) {
 
 void put_wall_contacts(ByteWriter& w, const dem::WallContacts& c) {
     put_histories(w, c.history);
-    put_vec3s(w, c.force);
-    for (const auto* v : {&c.normal_force, &c.overlap, &c.elastic_energy}) put_doubles(w, *v);
+    put_doubles(w, c.normal_force);
     put_regimes(w, c.regime);
 }
 void get_wall_contacts(ByteReader& r, dem::WallContacts& c) {
     get_histories(r, c.history);
-    get_vec3s(r, c.force);
-    for (auto* v : {&c.normal_force, &c.overlap, &c.elastic_energy}) get_doubles(r, *v);
+    get_doubles(r, c.normal_force);
     get_regimes(r, c.regime);
 }
 
@@ -127,8 +125,7 @@ void check_consistent(const ByteReader& r, const dem::SimulationState& s) {
     same(s.stability_ratio.size(), n, "the stability ratios");
     for (const auto& w : s.wall) {
         same(w.history.size(), n, "a wall's histories");
-        same(w.force.size(), n, "a wall's forces");
-        for (const auto* v : {&w.normal_force, &w.overlap, &w.elastic_energy}) same(v->size(), n, "a wall's array");
+        same(w.normal_force.size(), n, "a wall's normal forces");
         same(w.regime.size(), n, "a wall's regimes");
     }
     const auto& c = s.pairs;
@@ -136,8 +133,7 @@ void check_consistent(const ByteReader& r, const dem::SimulationState& s) {
     same(c.second.size(), m, "the pair store's second particles");
     same(c.history.size(), m, "the pair store's histories");
     for (const auto* v : {&c.force_on_first, &c.torque_on_first, &c.torque_on_second}) same(v->size(), m, "a pair array");
-    for (const auto* v : {&c.normal_force, &c.overlap, &c.bound_stiffness, &c.elastic_energy})
-        same(v->size(), m, "a pair array");
+    for (const auto* v : {&c.normal_force, &c.bound_stiffness}) same(v->size(), m, "a pair array");
     same(c.regime.size(), m, "the pair regimes");
     same(c.particle_offset.size(), n + 1, "the per-particle offsets");
     same(c.particle_entry.size(), 2 * m, "the per-particle contact lists");
