@@ -88,11 +88,13 @@ add_dependencies(granpress_tests granpress)
 include(Catch)
 # A name the discovery mangles (a ';' cuts it) would match no case and pass with nothing run:
 # such a ctest test fails instead.
+# ctest -j2 runs two-thread DEM cases side by side on two cores: OpenMP's default spin-waiting at
+# the per-step barriers then makes them several times slower than one thread; tests wait passively.
 set(no_case_ran "No test cases matched|No tests ran")
 catch_discover_tests(granpress_tests TEST_SPEC "~[slow]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  PROPERTIES FAIL_REGULAR_EXPRESSION "${no_case_ran}")
-catch_discover_tests(granpress_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: "
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES LABELS slow FAIL_REGULAR_EXPRESSION "${no_case_ran}")
+  PROPERTIES FAIL_REGULAR_EXPRESSION "${no_case_ran}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+catch_discover_tests(granpress_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  PROPERTIES LABELS slow FAIL_REGULAR_EXPRESSION "${no_case_ran}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 # The DEM snapshots read by VTK itself (Debian's python3-vtk9: the system Python, not a venv's);
 # skipped, not failed, where it is absent.
 find_program(GRANPRESS_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
