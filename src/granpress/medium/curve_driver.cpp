@@ -18,6 +18,7 @@
 #include "granpress/medium/compaction_problem.hpp"
 #include "granpress/medium/cvode_integrator.hpp"
 #include "granpress/medium/odeint_integrator.hpp"
+#include "granpress/medium/phase_grid.hpp"
 
 namespace granpress::medium {
 namespace {
@@ -54,11 +55,6 @@ std::vector<Target> targets(double from, double limit, double direction, const s
     }
     return merged;
 }
-
-struct PhaseEnd {
-    double stretch;
-    bool stopped;  // the stop event fired (else the limit was reached)
-};
 
 PhaseEnd integrate_phase(CompactionProblem& problem, Integrator& integrator, Curve& curve, std::vector<double>& y,
                          std::vector<int>& flags, Phase phase, double from, double limit, double grid_end,
@@ -144,15 +140,7 @@ PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrat
     problem.begin_phase(phase, from, y.data());
     if (curve.points.empty()) curve.points.push_back(problem.point(from, y.data()));
     const double direction = problem.direction();
-    // Scan nodes: the output grid up to grid_end, then on to the limit at the same spacing.
-    std::vector<double> nodes;
-    const int n = std::max(points, 2);
-    const double spacing = (grid_end - from) / (n - 1);
-    for (int i = 1; i < n; ++i) nodes.push_back(from + spacing * i);
-    if (spacing != 0.0)
-        for (double l = grid_end + spacing; direction < 0.0 ? l > limit : l < limit; l += spacing) nodes.push_back(l);
-    while (!nodes.empty() && (direction < 0.0 ? nodes.back() <= limit : nodes.back() >= limit)) nodes.pop_back();
-    nodes.push_back(limit);
+    const std::vector<double> nodes = scan_nodes(from, limit, grid_end, points, direction);
     const std::size_t cohorts = problem.cohort_count(), count = nodes.size();
     require_memory(static_cast<double>(count) * static_cast<double>(cohorts) * (sizeof(double) + sizeof(TangentialMode)),
                    fmt::format("the cohort-by-cohort pass ({} cohorts x {} scan nodes)", cohorts, count),
@@ -242,8 +230,7 @@ PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrat
                                                  nodes[i], stop_pressure, 2, false);
             return {end.stretch, true};
         }
-        const bool output = i + 1 < static_cast<std::size_t>(n) || i + 1 == count;
-        if (output) curve.points.push_back(problem.point(nodes[i], full.data()));
+        if (output_node(i, count, points)) curve.points.push_back(problem.point(nodes[i], full.data()));
         previous_stretch = nodes[i];
         previous_pressure = pressure;
         previous_y = full;
