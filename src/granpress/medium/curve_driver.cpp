@@ -213,10 +213,11 @@ PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrat
         }
         problem.set_modes(node_modes);
     };
+    // Pass A left every cohort in its mode at the phase end: the phase start needs its own.
+    problem.set_modes(start_modes);
     double previous_stretch = from, previous_pressure = problem.upper_pressure(from, y.data());
-    const std::vector<TangentialMode> modes_at_start = start_modes;
     std::vector<double> previous_y = y;
-    std::vector<TangentialMode> previous_modes = modes_at_start;
+    std::vector<TangentialMode> previous_modes = start_modes;
     for (std::size_t i = 0; i < count; ++i) {
         load_node(i);
         const double pressure = problem.upper_pressure(nodes[i], full.data());
