@@ -49,10 +49,17 @@ BENCHMARK_CAPTURE(curve, algebraic_frictionless_3classes_k12, Case{false, 3, 12.
 // Frictionless through the integrators (punch work integrated, stop events located).
 BENCHMARK_CAPTURE(curve, cvode_frictionless_mono_k0, Case{false, 1, 0.0, IntegratorKind::cvode})
     ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(curve, cohortwise_frictionless_mono_k0, Case{false, 1, 0.0, IntegratorKind::cohortwise})
+    ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
 // With friction (μs = 0.5, μw = 0.2): tangential forces integrated, stick/slip events.
 BENCHMARK_CAPTURE(curve, cvode_friction_mono_k0, Case{true, 1, 0.0, IntegratorKind::cvode})
     ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(curve, odeint_friction_mono_k0, Case{true, 1, 0.0, IntegratorKind::odeint})
+    ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+// Cohort-wise: closed-form stick/slip per cohort, events as roots, the bed summed on the nodes.
+BENCHMARK_CAPTURE(curve, cohortwise_friction_mono_k0, Case{true, 1, 0.0, IntegratorKind::cohortwise})
+    ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(curve, cohortwise_friction_3classes_k0, Case{true, 3, 0.0, IntegratorKind::cohortwise})
     ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(curve, cvode_friction_3classes_k0, Case{true, 3, 0.0, IntegratorKind::cvode})
     ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
@@ -61,5 +68,9 @@ BENCHMARK_CAPTURE(curve, cvode_friction_3classes_k12, Case{true, 3, 12.0, Integr
     ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(curve, odeint_friction_3classes_k12, Case{true, 3, 12.0, IntegratorKind::odeint})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(curve, cohortwise_friction_3classes_k12, Case{true, 3, 12.0, IntegratorKind::cohortwise})
+    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(curve, cohortwise_frictionless_3classes_k12, Case{false, 3, 12.0, IntegratorKind::cohortwise})
+    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 BENCHMARK_MAIN();

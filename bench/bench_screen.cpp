@@ -1,7 +1,7 @@
 // Screening throughput (issue 6): N formulations around the MCC card (E, Py, κe, size varied),
 // screened on T threads exactly as `granpress screen` does. Not a Google Benchmark loop: one
 // timed pass, because the figure asked for is the wall time of a 10,000-row screen.
-//   bench_screen [rows=10000] [threads=2] [integrator=algebraic|cvode|odeint] [friction=0|1]
+//   bench_screen [rows=10000] [threads=2] [integrator=algebraic|cvode|odeint|cohortwise] [friction=0|1]
 // With friction=0 the card is made frictionless (the algebraic closed form applies).
 #include <chrono>
 #include <cstdio>
@@ -30,9 +30,10 @@ int main(int argc, char** argv) {
     setup.request.target_pressure = 200e6;
     setup.request.unload = true;
     setup.request.points = 60;
-    setup.integrator = integrator == "cvode"    ? medium::IntegratorKind::cvode
-                       : integrator == "odeint" ? medium::IntegratorKind::odeint
-                                                : medium::IntegratorKind::algebraic;
+    setup.integrator = integrator == "cvode"        ? medium::IntegratorKind::cvode
+                       : integrator == "odeint"     ? medium::IntegratorKind::odeint
+                       : integrator == "cohortwise" ? medium::IntegratorKind::cohortwise
+                                                    : medium::IntegratorKind::algebraic;
     setup.die = scenario.die;
     setup.fill = scenario.fill;
     setup.target_pressures = {50e6, 100e6, 150e6};

@@ -7,6 +7,7 @@
 #include <new>
 #include <vector>
 
+#include "granpress/medium/cohort_paths.hpp"
 #include "granpress/medium/compaction_problem.hpp"
 #include "medium_test_material.hpp"
 
@@ -62,4 +63,28 @@ TEST_CASE("the right-hand side and the event functions allocate nothing", "[medi
     counting = false;
     CHECK(allocations.load() == 0);
     CHECK(ydot[0] < 0.0);  // it did compute: the punch does work on loading
+}
+
+TEST_CASE("the cohort-wise march allocates nothing once its stores are built", "[medium][cohortwise]") {
+    Material m = test_material(0.5);
+    m.wall_friction = 0.2;
+    const MediumModel model = build_medium_model(m, test_settings(NormalModel::thornton_ning_capped, 12.0));
+    CompactionProblem problem(model, DieColumn{10e-3, 3e-3, 0.2});
+    CohortPaths paths(model, problem);
+    std::vector<double> y(static_cast<std::size_t>(problem.size()), 0.0);
+    problem.begin_phase(Phase::load, 1.0, y.data());
+    allocations = 0;
+    counting = true;
+    paths.begin_phase(1.0, y.data());
+    double axial = 0.0;
+    for (int i = 1; i <= 100; ++i) axial = paths.advance(1.0 - 0.0035 * i).stress.axial;  // events, caps, births
+    const double inside = paths.bed_at(0.6517).stress.axial;
+    paths.write_state(0.6517, y.data());
+    counting = false;
+    CHECK(allocations.load() == 0);
+    CHECK(axial > 1e8);  // it did compute: about 200 MPa at λ = 0.65
+    CHECK(inside < axial);
+    SolverStats stats;
+    paths.add_stats(stats);
+    CHECK(stats.events > 0);
 }

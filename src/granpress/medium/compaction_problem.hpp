@@ -59,7 +59,15 @@ public:
     double tangential_tolerance(std::size_t k) const;
     const std::vector<TangentialMode>& modes() const { return mode_; }
     void set_modes(const std::vector<TangentialMode>& modes) { mode_ = modes; }
+    void set_mode(std::size_t k, TangentialMode mode) { mode_[k] = mode; }
+    // The normal history of a cohort at the start of the current phase (exact through the phase).
+    const contact::NormalHistory& history(std::size_t k) const { return history_[k]; }
+    // The smallest stretch reached before the current phase.
+    double min_stretch() const { return min_stretch_; }
+    // > 0 when sticking is admissible for a cohort at p sliding in direction `sign` (±1).
+    double restick_margin(std::size_t k, const CohortPoint& p, double sign) const;
 
+    const MediumModel& model() const { return model_; }
     bool frictional() const { return frictional_; }
     Phase phase() const { return phase_; }
     double direction() const { return direction_; }
@@ -75,7 +83,6 @@ private:
     double tangential_force(std::size_t k, const CohortPoint& p, const double* y) const;
     bool in_contact(std::size_t k, const CohortPoint& p) const;
     void cohort_terms(std::size_t k, const CohortPoint& p, bool contact, const double* y, double* rate, double* g2) const;
-    double restick_margin(std::size_t k, const CohortPoint& p, double sign) const;
     BedStress bed(double stretch, const double* y, double& sliding, double* ydot = nullptr, double* g = nullptr) const;
 
     const MediumModel& model_;

@@ -17,9 +17,18 @@ inline constexpr const char* phase_name(Phase p) {
     return p == Phase::load ? "load" : p == Phase::unload ? "unload" : "reload";
 }
 
-enum class IntegratorKind { algebraic, cvode, odeint };
+// algebraic: the frictionless closed form (the oracle); cvode, odeint: the whole-bed ODE integrated
+// by SUNDIALS CVODE or Boost.Odeint; cohortwise: every cohort's closed-form stick/slip solution with
+// its own events, summed on the nodes (cohortwise_phase.hpp), with or without friction.
+enum class IntegratorKind { algebraic, cvode, odeint, cohortwise };
 inline constexpr const char* integrator_name(IntegratorKind k) {
-    return k == IntegratorKind::algebraic ? "algebraic" : k == IntegratorKind::cvode ? "cvode" : "odeint";
+    switch (k) {
+    case IntegratorKind::algebraic: return "algebraic";
+    case IntegratorKind::cvode: return "cvode";
+    case IntegratorKind::odeint: return "odeint";
+    case IntegratorKind::cohortwise: return "cohortwise";
+    }
+    return "?";
 }
 
 struct CurveRequest {
@@ -29,7 +38,7 @@ struct CurveRequest {
     bool reload = false;
     int points = 100;  // output points per phase (the events and phase ends are added)
     DieColumn die;     // die-wall friction (Janssen); diameter 0 = none
-    double relative_tolerance = 1e-8;  // integrators (CVODE, Odeint)
+    double relative_tolerance = 1e-8;  // integrators (CVODE, Odeint); cohortwise is exact to rounding
     // With friction: integrate each cohort alone (they are independent under strain control) and
     // locate the stop with the whole bed only on the bracketing output interval. false: the whole
     // bed as one system throughout (the reference path; its cost grows as cohorts² × events).
@@ -100,7 +109,7 @@ double loading_end_stretch(const MediumModel& model, const CurveRequest& request
 // Where frictionless unloading from `peak_stretch` falls to `threshold` (upper-punch pressure).
 double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold);
 
-// Any solver: algebraic (frictionless only), CVODE or Odeint.
+// Any solver: algebraic (frictionless only), CVODE, Odeint or cohortwise.
 Curve run_curve(const MediumModel& model, const CurveRequest& request, IntegratorKind kind);
 
 }  // namespace granpress::medium

@@ -1,10 +1,12 @@
-// The protocol driver for the integrators (DESIGN 1.6): phases load → unload → reload, each
-// integrated in λ from breakpoint to breakpoint; events (slip onset, re-stick, stop) by the
-// integrator's root finding; a restart of the integrator at every mode switch.
-// Two paths with the same physics and events: the whole bed as one system (integrate_phase), and
-// with friction by default cohort by cohort (decoupled_phase) — the cohorts are independent under
-// strain control, so one restart per event costs one cohort instead of the whole bed; the stop is
-// then located by the whole bed on the one output interval that brackets it.
+// The protocol driver (DESIGN 1.6): phases load → unload → reload, each integrated in λ from
+// breakpoint to breakpoint; events (slip onset, re-stick, stop) by the integrator's root finding; a
+// restart of the integrator at every mode switch.
+// Three paths with the same physics and the same mode decisions (CompactionProblem's): the whole bed
+// as one system (integrate_phase); with friction by default cohort by cohort through the same
+// integrators (decoupled_phase) — the cohorts are independent under strain control, so one restart
+// per event costs one cohort instead of the whole bed, and the stop is located by the whole bed on
+// the one output interval that brackets it; and cohort-wise in closed form (cohortwise_phase.cpp,
+// IntegratorKind::cohortwise), no integrator at all.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -15,6 +17,7 @@
 #include "granpress/core/error.hpp"
 #include "granpress/core/memory_budget.hpp"
 #include "granpress/material/process.hpp"
+#include "granpress/medium/cohortwise_phase.hpp"
 #include "granpress/medium/compaction_problem.hpp"
 #include "granpress/medium/cvode_integrator.hpp"
 #include "granpress/medium/odeint_integrator.hpp"
@@ -258,15 +261,22 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
         if (kind == IntegratorKind::cvode) return std::make_unique<CvodeIntegrator>(request.relative_tolerance);
         return std::make_unique<OdeintIntegrator>(request.relative_tolerance);
     };
-    std::unique_ptr<Integrator> integrator = make(), cohort_integrator = make();
+    const bool cohortwise = kind == IntegratorKind::cohortwise;
+    std::unique_ptr<Integrator> integrator, cohort_integrator;
+    if (!cohortwise) integrator = make(), cohort_integrator = make();
 
     Curve curve;
     curve.stats.name = integrator_name(kind);
     CompactionProblem problem(model, request.die);
     std::vector<double> y(static_cast<std::size_t>(problem.size()), 0.0);
     std::vector<int> flags(static_cast<std::size_t>(problem.root_count()), 0);
-    const bool decoupled = request.cohort_by_cohort && problem.frictional();
+    std::unique_ptr<CohortPaths> paths;
+    if (cohortwise) paths = std::make_unique<CohortPaths>(model, problem);
+    const bool decoupled = !cohortwise && request.cohort_by_cohort && problem.frictional();
     auto phase_run = [&](Phase phase, double from, double limit, double grid_end, double stop) {
+        if (cohortwise)
+            return cohortwise_phase(problem, *paths, request.die, curve, y, phase, from, limit, grid_end, stop,
+                                    request.points);
         if (decoupled)
             return decoupled_phase(problem, *cohort_integrator, *integrator, curve, y, flags, phase, from, limit,
                                    grid_end, stop, request.points);
@@ -306,8 +316,8 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
                 throw InputError("reloading cannot reach the target pressure again below the highest modelled density");
         }
     }
-    integrator->add_stats(curve.stats);
-    cohort_integrator->add_stats(curve.stats);
+    if (paths) paths->add_stats(curve.stats);
+    else integrator->add_stats(curve.stats), cohort_integrator->add_stats(curve.stats);
     if (decoupled) curve.stats.name += " (cohort by cohort)";
     return curve;
 }

@@ -1,0 +1,321 @@
+#include "granpress/medium/cohort_paths.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "granpress/core/error.hpp"
+#include "granpress/medium/bracketed_root.hpp"
+#include "granpress/medium/kinematics.hpp"
+
+namespace granpress::medium {
+namespace {
+
+constexpr double none = std::numeric_limits<double>::quiet_NaN();
+
+// The event on (a, b]: g(b) > 0 is the event side, and g ≤ 0 just after a (a mode switch, where
+// g(a) = 0, or a stretch where no event was due). Every event function here is monotone or unimodal
+// between breakpoints (DESIGN 1.6 kinematics: tan θ and kn/kt are monotone in λ within a branch), so
+// this one sign change is the root. Illinois steps with a bisection whenever two steps have not halved
+// the bracket (g ∝ (δ − δp)^{3/2} just after first touch makes plain regula falsi creep), never leaving
+// the bracket. Returns the first stretch found on the event side: the event is certain there.
+template <class G>
+double first_crossing(G&& g, double a, double b, double gb) {
+    double ga = std::min(g(a), 0.0);
+    int side = 0;
+    double width = std::abs(b - a);
+    for (int it = 0; it < 400 && std::abs(b - a) > 1e-15 * std::max(1.0, std::abs(b)); ++it) {
+        const bool bisect = ga == 0.0 || (it % 2 == 1 && std::abs(b - a) > 0.5 * width);
+        if (it % 2 == 1) width = std::abs(b - a);
+        double c = bisect ? 0.5 * (a + b) : (a * gb - b * ga) / (gb - ga);
+        if (!((c - a) * (c - b) < 0.0)) c = 0.5 * (a + b);
+        if (c == a || c == b) break;
+        const double gc = g(c);
+        if (gc > 0.0) {
+            b = c;
+            gb = gc;
+            if (side == -1) ga *= 0.5;
+            side = -1;
+        } else {
+            a = c;
+            ga = std::min(gc, 0.0);
+            if (side == 1) gb *= 0.5;
+            side = 1;
+        }
+    }
+    return b;
+}
+
+double sign_of(TangentialMode m) { return m == TangentialMode::slip_backward ? -1.0 : 1.0; }
+
+}  // namespace
+
+CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
+    : model_(model), problem_(problem), frictional_(problem.frictional()) {
+    const std::size_t n = model.cohorts.size();
+    geometry_.reserve(n);
+    for (const Cohort& c : model.cohorts)
+        geometry_.push_back(cohort_geometry(model.pairs[static_cast<std::size_t>(c.pair)].contact_distance,
+                                            c.initial_distance, c.orientation_cosine));
+    state_.resize(n);
+    start_.resize(n);
+    cap_.assign(n, none);
+    contact_end_.assign(n, none);
+    first_checkpoint_.assign(n, 0);
+    checkpoint_count_.assign(n, 0);
+    full_.assign(static_cast<std::size_t>(problem.size()), 0.0);
+    // Events in one scan interval are few (a cohort switches at most a few times in it): room for
+    // two per cohort keeps advance() allocation-free.
+    checkpoints_.reserve(2 * n + 16);
+    breakpoints_ahead_.reserve(4);
+}
+
+CohortPoint CohortPaths::evaluate(std::size_t k, double stretch) const {
+    const Cohort& c = model_.cohorts[k];
+    return evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, problem_.history(k), stretch);
+}
+
+bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const {
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+    return p.overlap > contact::touching_overlap(pair.law.normal, problem_.history(k));
+}
+
+double CohortPaths::loading_increment(std::size_t k, double from, double to) const {
+    const CohortGeometry& g = geometry_[k];
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+    return loading_stick_increment(g, pair.law.normal, problem_.history(k), pair.law.tangential.stiffness_per_radius,
+                                   cohort_overlap(g, from), cohort_overlap(g, to), stick_panels(to - from), evaluations_);
+}
+
+double CohortPaths::unloading_decrement(std::size_t k, double from, double to) const {
+    const CohortGeometry& g = geometry_[k];
+    return tangential_displacement_change(g, from, stretch_factor(from, g.cosine), to, stretch_factor(to, g.cosine));
+}
+
+double CohortPaths::stick_value(std::size_t k, const State& s, double stretch) const {
+    if (stretch == s.stretch) return s.value;
+    return direction_ < 0.0 ? s.value + loading_increment(k, s.stretch, stretch)
+                            : s.value - unloading_decrement(k, s.stretch, stretch);
+}
+
+double CohortPaths::tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const {
+    if (!frictional_ || !in_contact(k, p)) return 0.0;  // T = 0 out of contact whatever the mode
+    const double mu = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)].law.tangential.friction;
+    if (s.mode != TangentialMode::stick) return sign_of(s.mode) * mu * p.normal.force;
+    const double value = stick_value(k, s, stretch);
+    return direction_ < 0.0 ? value : p.tangential_stiffness * value;
+}
+
+const CohortPaths::State& CohortPaths::state_at(std::size_t k, double stretch) const {
+    const State* s = &start_[k];
+    const std::size_t first = first_checkpoint_[k], end = first + checkpoint_count_[k];
+    for (std::size_t i = first; i < end && direction_ * (stretch - checkpoints_[i].stretch) >= 0.0; ++i)
+        s = &checkpoints_[i];
+    return *s;
+}
+
+void CohortPaths::begin_phase(double stretch, const double* y) {
+    direction_ = problem_.direction();
+    min_stretch_ = problem_.min_stretch();
+    node_ = stretch;
+    checkpoints_.clear();
+    std::copy(y, y + full_.size(), full_.begin());
+    for (std::size_t k = 0; k < state_.size(); ++k) {
+        state_[k] = {stretch, frictional_ ? y[1 + k] : 0.0, problem_.mode(k)};
+        start_[k] = state_[k];
+        first_checkpoint_[k] = 0;
+        checkpoint_count_[k] = 0;
+        cap_[k] = contact_end_[k] = none;
+        if (!frictional_) continue;
+        breakpoints_ahead_.clear();
+        problem_.cohort_breakpoints(k, stretch, 0.0, breakpoints_ahead_);  // the cap: the problem's own stop
+        if (!breakpoints_ahead_.empty()) cap_[k] = breakpoints_ahead_.front();
+        const CohortGeometry& g = geometry_[k];
+        const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+        const double touching = contact::touching_overlap(pair.law.normal, problem_.history(k));
+        const double l = stretch_at_overlap(g.contact_distance, g.initial_distance, g.cosine, touching);
+        const bool contact = in_contact(k, evaluate(k, stretch));
+        // Loading: first touch (events start there); unloading: contact loss (events end there).
+        if (std::isfinite(l) && contact == (direction_ > 0.0) && direction_ * (l - stretch) > 0.0) contact_end_[k] = l;
+    }
+}
+
+bool CohortPaths::find_event(std::size_t k, double end, const CohortPoint& at_end, Event& event, double& value_at_end) {
+    const State s = state_[k];
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+    const double mu = pair.law.tangential.friction;
+    // Events start at first touch if that is still ahead (before it T = μFn = 0).
+    const double onset = contact_end_[k];
+    const double left = direction_ < 0.0 && std::isfinite(onset) && onset < s.stretch ? onset : s.stretch;
+    if (s.mode != TangentialMode::stick) {
+        // Re-stick: the stick rate falls back inside the cone (also just past the cap).
+        const double sign = sign_of(s.mode);
+        const double margin = problem_.restick_margin(k, at_end, sign);
+        if (!(margin > 0.0)) return false;
+        auto g = [&](double l) { return problem_.restick_margin(k, evaluate(k, l), sign); };
+        event = {first_crossing(g, left, end, margin), true, false, 0.0};
+        return true;
+    }
+    // Stick: |T| reaches μFn (loading, T form), or |ξ| reaches μ (E*/4G*)(δ − δp) (unloading, ξ form).
+    const double touching = contact::touching_overlap(pair.law.normal, problem_.history(k));
+    auto limit = [&](const CohortPoint& p) {
+        return direction_ < 0.0 ? mu * p.normal.force : mu * pair.limit_per_stiffness * (p.overlap - touching);
+    };
+    const double value = stick_value(k, s, end), bound = limit(at_end);
+    value_at_end = value;
+    double best = none;
+    bool forward = false;
+    for (const double side : {1.0, -1.0}) {
+        const double g_end = side * value - bound;
+        if (!(g_end > 0.0)) continue;
+        auto g = [&](double l) { return side * stick_value(k, s, l) - limit(evaluate(k, l)); };
+        const double root = first_crossing(g, left, end, g_end);
+        if (std::isnan(best) || direction_ * (root - best) < 0.0) {
+            best = root;
+            forward = side > 0.0;
+        }
+    }
+    if (std::isnan(best)) return false;
+    event = {best, forward, !forward, stick_value(k, s, best)};
+    return true;
+}
+
+void CohortPaths::record(std::size_t k) {
+    checkpoints_.push_back(state_[k]);
+    ++checkpoint_count_[k];
+}
+
+void CohortPaths::advance_segment(std::size_t k, double end, const CohortPoint& at_end) {
+    State& s = state_[k];
+    if (!frictional_) {
+        s.stretch = end;
+        return;
+    }
+    int events_here = 0;
+    double last = none;
+    while (s.stretch != end) {
+        double stop = end;
+        CohortPoint at_stop = at_end;
+        if (!in_contact(k, at_end)) {
+            // Loading: not touching yet (T = 0 until first touch). Unloading: the contact opens on
+            // the way, at the closed-form stretch where δ falls to δp; events only up to there.
+            const double loss = contact_end_[k];
+            if (direction_ < 0.0 || !std::isfinite(loss) || !(loss > s.stretch)) {
+                if (s.mode == TangentialMode::stick) s.value = stick_value(k, s, end);
+                s.stretch = end;
+                return;
+            }
+            stop = std::min(loss, end);
+            at_stop = evaluate(k, stop);
+        }
+        Event e;
+        double value = s.value;
+        if (!find_event(k, stop, at_stop, e, value)) {
+            if (s.mode == TangentialMode::stick) s.value = stop == end ? value : stick_value(k, s, end);
+            s.stretch = end;
+            return;
+        }
+        ++events_;
+        events_here = std::abs(e.stretch - last) < 1e-13 ? events_here + 1 : 0;
+        last = e.stretch;
+        if (events_here > 32)
+            throw NumericalError(fmt::format("event chattering at stretch {:.15g} (cohort {}, cos θ0 = {:.4f}): the "
+                                             "stick/slip modes do not settle", e.stretch, k, geometry_[k].cosine));
+        full_[1 + k] = e.value;
+        problem_.apply_event(k, e.forward ? 1 : 0, e.backward ? 1 : 0, e.stretch, full_.data());
+        s = {e.stretch, full_[1 + k], problem_.mode(k)};
+        record(k);
+    }
+}
+
+void CohortPaths::advance_cohort(std::size_t k, double to, const CohortPoint& at_to) {
+    State& s = state_[k];
+    ++advances_;
+    for (;;) {
+        const double cap = cap_[k];
+        const bool cap_here = std::isfinite(cap) && direction_ * (cap - s.stretch) > 0.0 && direction_ * (cap - to) <= 0.0;
+        if (!cap_here) {
+            advance_segment(k, to, at_to);
+            return;
+        }
+        // The cap: kn jumps by √(δe/δy), so a sliding cohort may re-stick here without load reversal.
+        advance_segment(k, cap, cap == to ? at_to : evaluate(k, cap));
+        cap_[k] = none;
+        ++breakpoints_;
+        full_[1 + k] = s.value;
+        if (problem_.update_mode(k, cap, full_.data())) {
+            s = {cap, full_[1 + k], problem_.mode(k)};
+            record(k);
+        }
+    }
+}
+
+BedSample CohortPaths::finish(BedSample sample, double active, double stretch) const {
+    finish_bed(sample.stress, model_, model_.settings.initial_density / stretch);
+    sample.sliding = active > 0.0 ? sample.sliding / active : 0.0;
+    return sample;
+}
+
+BedSample CohortPaths::advance(double stretch) {
+    BedSample out;
+    double active = 0.0;
+    checkpoints_.clear();
+    const double min_stretch = std::min(min_stretch_, stretch);
+    for (std::size_t k = 0; k < state_.size(); ++k) {
+        start_[k] = state_[k];
+        first_checkpoint_[k] = static_cast<std::uint32_t>(checkpoints_.size());
+        checkpoint_count_[k] = 0;
+        const Cohort& c = model_.cohorts[k];
+        if (!ever_touched(c, min_stretch)) {  // not touching anywhere in the interval: T = 0
+            state_[k].stretch = stretch;
+            continue;
+        }
+        const CohortPoint p = evaluate(k, stretch);
+        advance_cohort(k, stretch, p);
+        add_cohort(out.stress, c, p, tangential_force(k, state_[k], stretch, p));
+        if (p.normal.force > 0.0) {
+            active += c.weight;
+            if (frictional_ && state_[k].mode != TangentialMode::stick) out.sliding += c.weight;
+        }
+    }
+    node_ = stretch;
+    return finish(out, active, stretch);
+}
+
+BedSample CohortPaths::bed_at(double stretch) const {
+    BedSample out;
+    double active = 0.0;
+    const double min_stretch = std::min(min_stretch_, stretch);
+    for (std::size_t k = 0; k < state_.size(); ++k) {
+        const Cohort& c = model_.cohorts[k];
+        if (!ever_touched(c, min_stretch)) continue;
+        const CohortPoint p = evaluate(k, stretch);
+        const State& s = state_at(k, stretch);
+        add_cohort(out.stress, c, p, tangential_force(k, s, stretch, p));
+        if (p.normal.force > 0.0) {
+            active += c.weight;
+            if (frictional_ && s.mode != TangentialMode::stick) out.sliding += c.weight;
+        }
+    }
+    return finish(out, active, stretch);
+}
+
+void CohortPaths::write_state(double stretch, double* y) {
+    if (!frictional_) return;
+    for (std::size_t k = 0; k < state_.size(); ++k) {
+        const State s = stretch == node_ ? state_[k] : state_at(k, stretch);
+        y[1 + k] = s.mode == TangentialMode::stick ? stick_value(k, s, stretch) : s.value;
+        problem_.set_mode(k, s.mode);
+    }
+}
+
+void CohortPaths::add_stats(SolverStats& stats) const {
+    stats.steps += advances_;
+    stats.rhs_evaluations += evaluations_;
+    stats.events += events_;
+    stats.breakpoints += breakpoints_;
+}
+
+}  // namespace granpress::medium

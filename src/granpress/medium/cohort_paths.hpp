@@ -1,0 +1,89 @@
+#pragma once
+// Every cohort's tangential force along one phase, cohort-wise and without a time-stepping
+// integrator (DESIGN 1.6: under strain control the cohorts are independent; only the stop condition
+// couples them). Each cohort's normal state is closed form in λ, its stick solution is closed form
+// (unloading) or a rounding-exact quadrature (loading, stick_integral.hpp), its slip solution is
+// algebraic (T = ±μFn). Events — slip onset, re-stick, the cap stop — are roots of these closed-form
+// functions, located per cohort; the mode decided at each event, breakpoint and phase start is
+// CompactionProblem's own, so this path and the integrators make the same decisions.
+// The state is kept in CompactionProblem's variables (T on loading, ξ = T/kt on unloading).
+#include <cstdint>
+#include <vector>
+
+#include "granpress/medium/bed_state.hpp"
+#include "granpress/medium/compaction_problem.hpp"
+#include "granpress/medium/stick_integral.hpp"
+
+namespace granpress::medium {
+
+// The bed at one stretch as the output needs it: stresses and the share of sliding contacts.
+struct BedSample {
+    BedStress stress;
+    double sliding = 0.0;
+};
+
+class CohortPaths {
+public:
+    CohortPaths(const MediumModel& model, CompactionProblem& problem);
+
+    // After problem.begin_phase(phase, stretch, y): takes its modes, states and phase histories.
+    void begin_phase(double stretch, const double* y);
+    // Advances every cohort to `stretch` (the next scan node) and returns the bed there. The events
+    // on the way are kept until the next call: bed_at() then evaluates the bed anywhere in between.
+    BedSample advance(double stretch);
+    // The bed at a stretch inside the interval last advanced (or at the phase start).
+    BedSample bed_at(double stretch) const;
+    // The state at a stretch inside that interval into y (CompactionProblem's form) and the problem's
+    // modes: the phase ends there.
+    void write_state(double stretch, double* y);
+
+    void add_stats(SolverStats& stats) const;
+
+private:
+    struct State {
+        double stretch = 1.0;
+        double value = 0.0;  // T (loading) or ξ (unloading) while sticking; unused while sliding
+        TangentialMode mode = TangentialMode::slip_forward;
+    };
+    struct Event {
+        double stretch;
+        bool forward;  // which limit (slip onset) or re-stick
+        bool backward;
+        double value;  // the state there
+    };
+
+    CohortPoint evaluate(std::size_t k, double stretch) const;
+    bool in_contact(std::size_t k, const CohortPoint& p) const;
+    double loading_increment(std::size_t k, double from, double to) const;
+    double unloading_decrement(std::size_t k, double from, double to) const;
+    // The stick state from `s` at `stretch` (no event in between).
+    double stick_value(std::size_t k, const State& s, double stretch) const;
+    double tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const;
+    const State& state_at(std::size_t k, double stretch) const;
+    void advance_cohort(std::size_t k, double to, const CohortPoint& at_to);
+    void advance_segment(std::size_t k, double end, const CohortPoint& at_end);
+    bool find_event(std::size_t k, double end, const CohortPoint& at_end, Event& event, double& value_at_end);
+    void record(std::size_t k);
+    BedSample finish(BedSample sample, double active, double stretch) const;
+
+    const MediumModel& model_;
+    CompactionProblem& problem_;
+    bool frictional_;
+    std::vector<CohortGeometry> geometry_;
+    double direction_ = -1.0;
+    double min_stretch_ = 1.0;  // as CompactionProblem's: the smallest λ before this phase
+    double node_ = 1.0;         // the end of the interval last advanced
+    std::vector<State> state_;  // at the end of that interval
+    std::vector<State> start_;  // at its start
+    std::vector<double> cap_;          // the cap stop still ahead in this phase (NaN: none)
+    std::vector<double> contact_end_;  // onset (loading) or contact loss (unloading) in this phase (NaN: none)
+    // Checkpoints of the interval, grouped by cohort: after every event and every mode update.
+    std::vector<State> checkpoints_;
+    std::vector<std::uint32_t> first_checkpoint_, checkpoint_count_;
+    std::vector<double> full_;  // a full-length problem state for the problem's per-cohort decisions
+    std::vector<double> breakpoints_ahead_;
+    long advances_ = 0, events_ = 0, breakpoints_ = 0;
+    mutable long evaluations_ = 0;
+};
+
+}  // namespace granpress::medium

@@ -1,0 +1,117 @@
+#pragma once
+// The stick solutions of one cohort under the affine kinematics (DESIGN 1.4, 1.6), without an ODE
+// integrator. Along a phase the sliding displacement is u(λ) = r b asinh(λc/b) (b = √(1 − c²): from
+// du/dλ = r c sinθ = r c b/s and s² = b² + λ²c²), and du/dδ = −tan θ with tan θ = b/(λc).
+// - Unloading, ξ = T/kt (the incremental law with kt scaling, dξ = −du): ξ falls by Δu, closed form.
+// - Loading and reloading, dT = −kt du = kt tan θ dδ: with kt = (16/3)G* √(Rb(δ − δ0)) on each
+//   contact-radius form (Rb, δ0) of the branch, w = √(δ − δ0) turns the integral into
+//   2 (16/3)G* √Rb ∫ w² tan θ(δ0 + w²) dw: smooth in w (the √ of first touch is gone), so
+//   Gauss–Legendre reaches rounding with a few nodes. (In closed form it is an elliptic integral.)
+// Pure inline functions, no state, no allocation.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "granpress/contact/normal.hpp"
+
+namespace granpress::medium {
+
+// The affine geometry of one cohort in the forms the stick solutions need.
+struct CohortGeometry {
+    double contact_distance = 0.0;  // Ra + Rb
+    double initial_distance = 0.0;  // r
+    double initial_gap = 0.0;       // r − (Ra + Rb), kept apart: exact 0 for contacts touching at D0
+    double cosine = 0.0;            // c = cos θ0
+    double sine = 0.0;              // b = √(1 − c²)
+};
+
+inline CohortGeometry cohort_geometry(double contact_distance, double initial_distance, double cosine) {
+    return {contact_distance, initial_distance, initial_distance - contact_distance, cosine,
+            std::sqrt(std::max(0.0, 1.0 - cosine * cosine))};
+}
+
+// The overlap δ = (Ra + Rb) − r s written without cancellation, δ = r (1 − λ²)c²/(1 + s) − (r − Ra − Rb):
+// a near-lateral pair overlaps by ~1e-7 of its size, where the difference keeps half the digits — and
+// the stick increment over a scan interval is a difference of such overlaps.
+inline double cohort_overlap(const CohortGeometry& g, double stretch) {
+    const double c2 = g.cosine * g.cosine;
+    const double s = std::sqrt(1.0 - (1.0 - stretch * stretch) * c2);
+    return g.initial_distance * (1.0 - stretch) * (1.0 + stretch) * c2 / (1.0 + s) - g.initial_gap;
+}
+
+// u(λb) − u(λa) with s = s(λ, c) at both ends, written without cancellation:
+// asinh x − asinh y = asinh(x√(1+y²) − y√(1+x²)) and λb sa − λa sb = b²(λb² − λa²)/(λb sa + λa sb).
+inline double tangential_displacement_change(const CohortGeometry& g, double stretch_a, double factor_a,
+                                             double stretch_b, double factor_b) {
+    const double denominator = stretch_b * factor_a + stretch_a * factor_b;
+    if (!(denominator > 0.0)) return 0.0;
+    return g.initial_distance * g.sine *
+           std::asinh(g.cosine * (stretch_b - stretch_a) * (stretch_b + stretch_a) / denominator);
+}
+
+// tan θ of the pair at overlap δ: s = (D − δ)/r, λ² = 1 − (1 − s²)/c², with 1 − s = (r − D + δ)/r.
+inline double tangent_at_overlap(const CohortGeometry& g, double overlap) {
+    const double one_minus_s = (g.initial_gap + overlap) / g.initial_distance;
+    const double stretch2 = 1.0 - one_minus_s * (2.0 - one_minus_s) / (g.cosine * g.cosine);
+    return g.sine / (g.cosine * std::sqrt(std::max(stretch2, std::numeric_limits<double>::min())));
+}
+
+namespace detail {
+// 6-point Gauss–Legendre on [−1, 1]: exact for degree 11.
+inline constexpr double gl6_node[3] = {0.2386191860831969086305017, 0.6612093864662645136613996,
+                                       0.9324695142031520278123016};
+inline constexpr double gl6_weight[3] = {0.4679139345726910473898703, 0.3607615730481386075698335,
+                                         0.1713244923791703450402961};
+
+// ∫ kt tan θ dδ from δ1 to δ2 on one contact-radius form a = √(radius (δ − δ0)), in w = √(δ − δ0).
+inline double stick_piece(const CohortGeometry& g, double stiffness_per_radius, double radius, double touching,
+                          double from, double to, int panels, long& evaluations) {
+    const double w1 = std::sqrt(std::max(0.0, from - touching)), w2 = std::sqrt(std::max(0.0, to - touching));
+    if (!(w2 > w1)) return 0.0;
+    const double h = (w2 - w1) / panels;
+    double sum = 0.0;
+    for (int p = 0; p < panels; ++p) {
+        const double mid = w1 + (p + 0.5) * h, half = 0.5 * h;
+        for (int i = 0; i < 3; ++i) {
+            for (const double w : {mid - half * gl6_node[i], mid + half * gl6_node[i]})
+                sum += gl6_weight[i] * w * w * tangent_at_overlap(g, touching + w * w);
+        }
+    }
+    evaluations += 6L * panels;
+    return 2.0 * stiffness_per_radius * std::sqrt(radius) * 0.5 * h * sum;
+}
+}  // namespace detail
+
+// Panels of the loading quadrature for a stretch span: tan θ varies on the scale δ ~ r c² λ²/2, so
+// Δδ/scale ≈ 2Δλ/λ per panel; at Δλ ≤ 0.005 the 6-point rule is at rounding (tested).
+inline int stick_panels(double stretch_span) { return 1 + static_cast<int>(std::abs(stretch_span) / 0.005); }
+
+// Loading stick increment T(δb) − T(δa) = ∫ kt tan θ dδ for δa ≤ δb, along the branches the shared
+// normal law takes from `history` (the history at the phase start): the unloading branch of δm up to
+// δm (reloading), the plastic line (a = √(R*δ), as the elastic branch) up to δe, the cap branch beyond.
+inline double loading_stick_increment(const CohortGeometry& g, const contact::NormalLaw& law,
+                                      const contact::NormalHistory& history, double stiffness_per_radius,
+                                      double from, double to, int panels, long& evaluations) {
+    double total = 0.0, at = from;
+    if (history.max_overlap > law.yield_overlap) {
+        const double end = history.max_overlap < law.max_plastic_overlap ? history.max_overlap
+                                                                         : std::numeric_limits<double>::infinity();
+        if (at < end) {
+            const double upto = std::min(to, end);
+            total += detail::stick_piece(g, stiffness_per_radius, history.branch.unloading_radius,
+                                         history.branch.plastic_overlap, at, upto, panels, evaluations);
+            at = upto;
+        }
+    }
+    if (at < to && at < law.max_plastic_overlap) {
+        const double upto = std::min(to, law.max_plastic_overlap);
+        total += detail::stick_piece(g, stiffness_per_radius, law.effective_radius, 0.0, at, upto, panels, evaluations);
+        at = upto;
+    }
+    if (at < to)
+        total += detail::stick_piece(g, stiffness_per_radius, law.cap_branch.unloading_radius,
+                                     law.cap_branch.plastic_overlap, at, to, panels, evaluations);
+    return total;
+}
+
+}  // namespace granpress::medium
