@@ -194,5 +194,8 @@ TEST_CASE("friction: cohort-by-cohort integration equals the whole-bed system", 
                 }
         CHECK(matched > 100);
         CHECK(pressure < 1e-6);
+        // Work: the whole bed integrates it, cohort by cohort takes the trapezoid on the 60-point grid
+        // (6e-4 here). It was 7e-3 while the phase start took the cohorts' end-of-phase modes.
+        CHECK(a.points.back().punch_work == Approx(b.points.back().punch_work).epsilon(2e-3));
     }
 }
