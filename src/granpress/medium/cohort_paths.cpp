@@ -56,13 +56,18 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
     : model_(model), problem_(problem), frictional_(problem.frictional()) {
     const std::size_t n = model.cohorts.size();
     geometry_.reserve(n);
-    for (const Cohort& c : model.cohorts)
-        geometry_.push_back(cohort_geometry(model.pairs[static_cast<std::size_t>(c.pair)].contact_distance,
-                                            c.initial_distance, c.orientation_cosine));
+    terms_.reserve(n);
+    for (const Cohort& c : model.cohorts) {
+        const PairType& pair = model.pairs[static_cast<std::size_t>(c.pair)];
+        geometry_.push_back(cohort_geometry(pair.contact_distance, c.initial_distance, c.orientation_cosine));
+        const double mu = pair.law.tangential.friction;
+        terms_.push_back({&pair, &c, mu, mu * pair.limit_per_stiffness});
+    }
     state_.resize(n);
     start_.resize(n);
     cap_.assign(n, none);
     contact_end_.assign(n, none);
+    apart_.assign(n, -std::numeric_limits<double>::infinity());
     first_checkpoint_.assign(n, 0);
     checkpoint_count_.assign(n, 0);
     full_.assign(static_cast<std::size_t>(problem.size()), 0.0);
@@ -73,14 +78,10 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
 }
 
 CohortPoint CohortPaths::evaluate(std::size_t k, double stretch) const {
-    const Cohort& c = model_.cohorts[k];
-    return evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, problem_.history(k), stretch);
+    return evaluate_cohort(*terms_[k].pair, *terms_[k].cohort, problem_.history(k), stretch);
 }
 
-bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const {
-    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-    return p.overlap > contact::touching_overlap(pair.law.normal, problem_.history(k));
-}
+bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const { return p.overlap > terms_[k].touching; }
 
 double CohortPaths::loading_increment(std::size_t k, double from, double to) const {
     const CohortGeometry& g = geometry_[k];
@@ -102,8 +103,7 @@ double CohortPaths::stick_value(std::size_t k, const State& s, double stretch) c
 
 double CohortPaths::tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const {
     if (!frictional_ || !in_contact(k, p)) return 0.0;  // T = 0 out of contact whatever the mode
-    const double mu = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)].law.tangential.friction;
-    if (s.mode != TangentialMode::stick) return sign_of(s.mode) * mu * p.normal.force;
+    if (s.mode != TangentialMode::stick) return sign_of(s.mode) * terms_[k].friction * p.normal.force;
     const double value = stick_value(k, s, stretch);
     return direction_ < 0.0 ? value : p.tangential_stiffness * value;
 }
@@ -128,15 +128,17 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
         first_checkpoint_[k] = 0;
         checkpoint_count_[k] = 0;
         cap_[k] = contact_end_[k] = none;
+        terms_[k].touching = contact::touching_overlap(terms_[k].pair->law.normal, problem_.history(k));
+        const CohortGeometry& g = geometry_[k];
+        const double l = stretch_at_overlap(g.contact_distance, g.initial_distance, g.cosine, terms_[k].touching);
+        const bool contact = in_contact(k, evaluate(k, stretch));
+        const double infinity = std::numeric_limits<double>::infinity();
+        if (direction_ < 0.0) apart_[k] = contact ? infinity : std::isfinite(l) ? l : -infinity;
+        else apart_[k] = !contact ? -infinity : std::isfinite(l) ? l : infinity;
         if (!frictional_) continue;
         breakpoints_ahead_.clear();
         problem_.cohort_breakpoints(k, stretch, 0.0, breakpoints_ahead_);  // the cap: the problem's own stop
         if (!breakpoints_ahead_.empty()) cap_[k] = breakpoints_ahead_.front();
-        const CohortGeometry& g = geometry_[k];
-        const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-        const double touching = contact::touching_overlap(pair.law.normal, problem_.history(k));
-        const double l = stretch_at_overlap(g.contact_distance, g.initial_distance, g.cosine, touching);
-        const bool contact = in_contact(k, evaluate(k, stretch));
         // Loading: first touch (events start there); unloading: contact loss (events end there).
         if (std::isfinite(l) && contact == (direction_ > 0.0) && direction_ * (l - stretch) > 0.0) contact_end_[k] = l;
     }
@@ -144,8 +146,7 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
 
 bool CohortPaths::find_event(std::size_t k, double end, const CohortPoint& at_end, Event& event, double& value_at_end) {
     const State s = state_[k];
-    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-    const double mu = pair.law.tangential.friction;
+    const Terms& q = terms_[k];
     // Events start at first touch if that is still ahead (before it T = μFn = 0).
     const double onset = contact_end_[k];
     const double left = direction_ < 0.0 && std::isfinite(onset) && onset < s.stretch ? onset : s.stretch;
@@ -159,9 +160,8 @@ bool CohortPaths::find_event(std::size_t k, double end, const CohortPoint& at_en
         return true;
     }
     // Stick: |T| reaches μFn (loading, T form), or |ξ| reaches μ (E*/4G*)(δ − δp) (unloading, ξ form).
-    const double touching = contact::touching_overlap(pair.law.normal, problem_.history(k));
     auto limit = [&](const CohortPoint& p) {
-        return direction_ < 0.0 ? mu * p.normal.force : mu * pair.limit_per_stiffness * (p.overlap - touching);
+        return direction_ < 0.0 ? q.friction * p.normal.force : q.limit_per_overlap * (p.overlap - q.touching);
     };
     const double value = stick_value(k, s, end), bound = limit(at_end);
     value_at_end = value;
@@ -232,7 +232,6 @@ void CohortPaths::advance_segment(std::size_t k, double end, const CohortPoint& 
 
 void CohortPaths::advance_cohort(std::size_t k, double to, const CohortPoint& at_to) {
     State& s = state_[k];
-    ++advances_;
     for (;;) {
         const double cap = cap_[k];
         const bool cap_here = std::isfinite(cap) && direction_ * (cap - s.stretch) > 0.0 && direction_ * (cap - to) <= 0.0;
@@ -250,6 +249,37 @@ void CohortPaths::advance_cohort(std::size_t k, double to, const CohortPoint& at
             record(k);
         }
     }
+}
+
+bool CohortPaths::settle(std::size_t k, double to, const CohortPoint& at_to, double& tangential) {
+    State& s = state_[k];
+    const double cap = cap_[k];
+    if (std::isfinite(cap) && direction_ * (cap - s.stretch) > 0.0 && direction_ * (cap - to) <= 0.0) return false;
+    const Terms& q = terms_[k];
+    tangential = 0.0;
+    if (!(at_to.overlap > q.touching)) {
+        // Not touching yet (loading), or apart since an earlier interval (unloading): T = 0.
+        const double loss = contact_end_[k];
+        if (direction_ > 0.0 && std::isfinite(loss) && loss > s.stretch) return false;
+        if (s.mode == TangentialMode::stick) s.value = stick_value(k, s, to);
+        s.stretch = to;
+        return true;
+    }
+    // The event functions are monotone or unimodal between caps: no sign change at `to`, no event.
+    if (s.mode != TangentialMode::stick) {
+        const double sign = sign_of(s.mode);
+        if (problem_.restick_margin(k, at_to, sign) > 0.0) return false;
+        s.stretch = to;
+        tangential = sign * q.friction * at_to.normal.force;
+        return true;
+    }
+    const double value = stick_value(k, s, to);
+    const double limit = direction_ < 0.0 ? q.friction * at_to.normal.force : q.limit_per_overlap * (at_to.overlap - q.touching);
+    if (value > limit || value < -limit) return false;
+    s.value = value;
+    s.stretch = to;
+    tangential = direction_ < 0.0 ? value : at_to.tangential_stiffness * value;
+    return true;
 }
 
 BedSample CohortPaths::finish(BedSample sample, double active, double stretch) const {
@@ -272,9 +302,20 @@ BedSample CohortPaths::advance(double stretch) {
             state_[k].stretch = stretch;
             continue;
         }
+        if (apart(k, std::min(stretch, state_[k].stretch))) {  // apart through the whole interval
+            state_[k].stretch = stretch;
+            out.stress.coordination += c.weight;
+            out.stress.fraction_separated += c.weight;
+            continue;
+        }
         const CohortPoint p = evaluate(k, stretch);
-        advance_cohort(k, stretch, p);
-        add_cohort(out.stress, c, p, tangential_force(k, state_[k], stretch, p));
+        ++advances_;
+        double t = 0.0;
+        if (frictional_ && !settle(k, stretch, p, t)) {
+            advance_cohort(k, stretch, p);
+            t = tangential_force(k, state_[k], stretch, p);
+        }
+        add_cohort(out.stress, c, p, t);
         if (p.normal.force > 0.0) {
             active += c.weight;
             if (frictional_ && state_[k].mode != TangentialMode::stick) out.sliding += c.weight;
@@ -291,6 +332,11 @@ BedSample CohortPaths::bed_at(double stretch) const {
     for (std::size_t k = 0; k < state_.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         if (!ever_touched(c, min_stretch)) continue;
+        if (apart(k, stretch)) {
+            out.stress.coordination += c.weight;
+            out.stress.fraction_separated += c.weight;
+            continue;
+        }
         const CohortPoint p = evaluate(k, stretch);
         const State& s = state_at(k, stretch);
         add_cohort(out.stress, c, p, tangential_force(k, s, stretch, p));

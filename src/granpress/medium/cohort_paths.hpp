@@ -52,7 +52,18 @@ private:
         double value;  // the state there
     };
 
+    // What the per-node loop reads of a cohort, in one place.
+    struct Terms {
+        const PairType* pair;
+        const Cohort* cohort;
+        double friction;           // μ
+        double limit_per_overlap;  // μ E*/(4G*): the ξ-form limit per δ − δp (unloading)
+        double touching = 0.0;     // δp of the phase's history (0: never yielded)
+    };
+
     CohortPoint evaluate(std::size_t k, double stretch) const;
+    // The common case of advance(): no cap ahead and no event by `to`. False: take the general path.
+    bool settle(std::size_t k, double to, const CohortPoint& at_to, double& tangential);
     bool in_contact(std::size_t k, const CohortPoint& p) const;
     double loading_increment(std::size_t k, double from, double to) const;
     double unloading_decrement(std::size_t k, double from, double to) const;
@@ -65,11 +76,13 @@ private:
     bool find_event(std::size_t k, double end, const CohortPoint& at_end, Event& event, double& value_at_end);
     void record(std::size_t k);
     BedSample finish(BedSample sample, double active, double stretch) const;
+    bool apart(std::size_t k, double stretch) const { return stretch > apart_[k] + 1e-12; }
 
     const MediumModel& model_;
     CompactionProblem& problem_;
     bool frictional_;
     std::vector<CohortGeometry> geometry_;
+    std::vector<Terms> terms_;
     double direction_ = -1.0;
     double min_stretch_ = 1.0;  // as CompactionProblem's: the smallest λ before this phase
     double node_ = 1.0;         // the end of the interval last advanced
@@ -77,6 +90,9 @@ private:
     std::vector<State> start_;  // at its start
     std::vector<double> cap_;          // the cap stop still ahead in this phase (NaN: none)
     std::vector<double> contact_end_;  // onset (loading) or contact loss (unloading) in this phase (NaN: none)
+    // Out of contact for λ above this (before first touch on loading, after contact loss on unloading):
+    // such a cohort adds only its weight to the bed (Z and the separated share), without evaluation.
+    std::vector<double> apart_;
     // Checkpoints of the interval, grouped by cohort: after every event and every mode update.
     std::vector<State> checkpoints_;
     std::vector<std::uint32_t> first_checkpoint_, checkpoint_count_;
