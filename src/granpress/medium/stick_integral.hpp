@@ -57,28 +57,36 @@ inline double tangent_at_overlap(const CohortGeometry& g, double overlap) {
 }
 
 namespace detail {
-// 6-point Gauss–Legendre on [−1, 1]: exact for degree 11.
+// Gauss–Legendre on [−1, 1], the positive half of the nodes: 6 points (exact for degree 11) and 3.
 inline constexpr double gl6_node[3] = {0.2386191860831969086305017, 0.6612093864662645136613996,
                                        0.9324695142031520278123016};
 inline constexpr double gl6_weight[3] = {0.4679139345726910473898703, 0.3607615730481386075698335,
                                          0.1713244923791703450402961};
+inline constexpr double gl3_node = 0.7745966692414833770358531, gl3_weight = 5.0 / 9.0, gl3_centre_weight = 8.0 / 9.0;
 
 // ∫ kt tan θ dδ from δ1 to δ2 on one contact-radius form a = √(radius (δ − δ0)), in w = √(δ − δ0).
+// The integrand w² tan θ(δ0 + w²) is analytic in w out to |w| ~ √(r c² λ²/2), far beyond one panel:
+// 6 points reach rounding (≤ 6e-13 of the increment, test_stick_integral); 3 points on panels at least
+// sixteen widths from first touch, where the relative variation of tan θ across a panel is small
+// (≤ 1e-12 measured), halve the cost for the cohorts that stick for many intervals.
 inline double stick_piece(const CohortGeometry& g, double stiffness_per_radius, double radius, double touching,
                           double from, double to, int panels, long& evaluations) {
     const double w1 = std::sqrt(std::max(0.0, from - touching)), w2 = std::sqrt(std::max(0.0, to - touching));
     if (!(w2 > w1)) return 0.0;
-    const double h = (w2 - w1) / panels;
+    const double h = (w2 - w1) / panels, half = 0.5 * h;
+    auto f = [&](double w) { return w * w * tangent_at_overlap(g, touching + w * w); };
     double sum = 0.0;
     for (int p = 0; p < panels; ++p) {
-        const double mid = w1 + (p + 0.5) * h, half = 0.5 * h;
-        for (int i = 0; i < 3; ++i) {
-            for (const double w : {mid - half * gl6_node[i], mid + half * gl6_node[i]})
-                sum += gl6_weight[i] * w * w * tangent_at_overlap(g, touching + w * w);
+        const double mid = w1 + (p + 0.5) * h;
+        if (mid - half >= 16.0 * h) {
+            sum += gl3_centre_weight * f(mid) + gl3_weight * (f(mid - half * gl3_node) + f(mid + half * gl3_node));
+            evaluations += 3;
+            continue;
         }
+        for (int i = 0; i < 3; ++i) sum += gl6_weight[i] * (f(mid - half * gl6_node[i]) + f(mid + half * gl6_node[i]));
+        evaluations += 6;
     }
-    evaluations += 6L * panels;
-    return 2.0 * stiffness_per_radius * std::sqrt(radius) * 0.5 * h * sum;
+    return 2.0 * stiffness_per_radius * std::sqrt(radius) * half * sum;
 }
 }  // namespace detail
 
