@@ -1,6 +1,8 @@
 // The frictionless curve in closed form (DESIGN 1.6): the oracle for both integrators.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -31,15 +33,21 @@ CurvePoint curve_point(Phase phase, double stretch, double initial_density, cons
     return out;
 }
 
-BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch) {
+namespace {
+
+// The frictionless bed with the cohorts' histories given (those at min_stretch ≤ stretch), or, if
+// `histories` is null, evaluated here.
+BedStress bed_with(const MediumModel& model, double stretch, double min_stretch,
+                   const contact::NormalHistory* histories) {
     BedStress b;
-    for (const Cohort& c : model.cohorts) {
+    for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
+        const Cohort& c = model.cohorts[k];
         if (!ever_touched(c, min_stretch)) continue;
         const PairType& pair = model.pairs[static_cast<std::size_t>(c.pair)];
         // History: the largest overlap of a strain-controlled contact is its overlap at min λ.
         contact::NormalHistory history;
         if (min_stretch < stretch)
-            history = evaluate_cohort(pair, c, contact::NormalHistory{}, min_stretch).normal.history;
+            history = histories ? histories[k] : evaluate_cohort(pair, c, contact::NormalHistory{}, min_stretch).normal.history;
         add_cohort(b, c, evaluate_cohort(pair, c, history, stretch), 0.0);
     }
     finish_bed(b, model, model.settings.initial_density / stretch);
@@ -47,17 +55,39 @@ BedStress frictionless_bed(const MediumModel& model, double stretch, double min_
     return b;
 }
 
+}  // namespace
+
+BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch) {
+    return bed_with(model, stretch, min_stretch, nullptr);
+}
+
 namespace {
 
 struct Evaluator {
+    Evaluator(const MediumModel& m, const DieColumn& d) : model(m), die(d) {}
     const MediumModel& model;
     const DieColumn& die;
+    // Unloading evaluations all share the histories at the peak: computed once per min_stretch.
+    mutable double history_stretch = std::numeric_limits<double>::quiet_NaN();
+    mutable std::vector<contact::NormalHistory> histories;
+    BedStress bed(double stretch, double min_stretch) const {
+        if (!(min_stretch < stretch)) return bed_with(model, stretch, min_stretch, nullptr);
+        if (min_stretch != history_stretch) {
+            histories.resize(model.cohorts.size());
+            for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
+                const Cohort& c = model.cohorts[k];
+                histories[k] = evaluate_cohort(model.pairs[static_cast<std::size_t>(c.pair)], c, {}, min_stretch).normal.history;
+            }
+            history_stretch = min_stretch;
+        }
+        return bed_with(model, stretch, min_stretch, histories.data());
+    }
     double upper(double stretch, double min_stretch, bool loading) const {
-        const BedStress b = frictionless_bed(model, stretch, min_stretch);
+        const BedStress b = bed(stretch, min_stretch);
         return punch_pressures(die, stretch, b.axial, b.radial, loading).upper;
     }
     CurvePoint point(Phase phase, double stretch, double min_stretch) const {
-        const BedStress b = frictionless_bed(model, stretch, min_stretch);
+        const BedStress b = bed(stretch, min_stretch);
         const PunchPressures p = punch_pressures(die, stretch, b.axial, b.radial, phase != Phase::unload);
         return curve_point(phase, stretch, model.settings.initial_density, b, p);
     }
@@ -92,7 +122,7 @@ double loading_end_stretch(const MediumModel& model, const CurveRequest& request
                                          *request.target_density, model.settings.initial_density));
         return model.settings.initial_density / *request.target_density;
     }
-    const Evaluator e{model, die};
+    const Evaluator e(model, die);
     const double target = *request.target_pressure;
     auto f = [&](double l) { return e.upper(l, std::min(min_stretch, l), true) - target; };
     const double f_floor = f(floor);
@@ -104,7 +134,7 @@ double loading_end_stretch(const MediumModel& model, const CurveRequest& request
 }
 
 double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold) {
-    const Evaluator e{model, die};
+    const Evaluator e(model, die);
     auto g = [&](double l) { return e.upper(l, peak_stretch, false) - threshold; };
     const double at_peak = g(peak_stretch), at_start = g(1.0);
     if (at_peak <= 0.0) return peak_stretch;
@@ -119,7 +149,7 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
                              "sliding_friction > 0; use --integrator cvode or odeint");
     Curve curve;
     curve.stats.name = "algebraic";
-    const Evaluator e{model, request.die};
+    const Evaluator e(model, request.die);
     const double peak = loading_end_stretch(model, request, request.die, 1.0, 1.0);
     sample(e, curve, Phase::load, 1.0, peak, 1.0, request.points);
     curve.peak_stretch = peak;
