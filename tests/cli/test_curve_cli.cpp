@@ -107,6 +107,8 @@ TEST_CASE("curve on the MCC card and the reference scenario: load to 200 MPa and
     const auto summary = nlohmann::json::parse(in);
     CHECK(summary["peak_pressure_Pa"].get<double>() == Approx(200e6).epsilon(1e-6));
     CHECK(summary["elastic_recovery"].get<double>() > 0.0);
+    CHECK(summary["solver"]["name"] == "cohortwise");  // the default solver
+    CHECK(summary["inputs"]["integrator"] == "cohortwise");
     // The die is echoed as the scenario card gives it.
     const double die = granpress::io::load_scenario_card("models/scenarios/die-small.toml").die.diameter;
     CHECK(summary["inputs"]["die"]["diameter_m"].get<double>() == Approx(die).epsilon(1e-15));

@@ -15,7 +15,7 @@ namespace granpress::analysis {
 struct ScreenSetup {
     medium::MediumSettings settings;
     medium::CurveRequest request;  // protocol; its die column is set per formulation
-    medium::IntegratorKind integrator = medium::IntegratorKind::cvode;
+    medium::IntegratorKind integrator = medium::IntegratorKind::cohortwise;
     Die die;    // diameter 0: no die-wall friction
     Fill fill;  // sets the bed height for the Janssen column
     std::vector<double> target_pressures, target_densities;

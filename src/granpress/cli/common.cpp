@@ -27,6 +27,18 @@ NormalModel normal_model_flag(const std::string& text) {
                                  "thornton-ning-capped)", text));
 }
 
+medium::IntegratorKind integrator_flag(const std::string& text) {
+    if (auto k = medium::integrator_from_name(text)) return *k;
+    throw InputError(fmt::format("option --integrator: unknown solver \"{}\" (allowed: cohortwise, cvode, odeint, "
+                                 "algebraic)", text));
+}
+
+std::string integrator_help(const std::string& what) {
+    return what + ": cohortwise (default: every cohort's stick/slip solution in closed form with its own events, exact "
+                  "to rounding, the fastest), cvode or odeint (the whole-bed ODE through SUNDIALS CVODE or Boost.Odeint, "
+                  "rtol 1e-8, the independent references), or algebraic (frictionless cards only: closed form)";
+}
+
 double representative_radius(const Material& m) { return 0.5 * m.size.sauter_diameter(); }
 
 }  // namespace granpress::cli

@@ -7,6 +7,7 @@
 
 #include "granpress/core/quantity.hpp"
 #include "granpress/io/material_card.hpp"
+#include "granpress/medium/curve.hpp"
 
 namespace granpress::cli {
 
@@ -16,6 +17,11 @@ double quantity_flag(const std::string& flag, const std::string& text, const Dim
 // The model flag's allowed values, from the one registry of laws.
 std::vector<std::string> normal_model_choices();
 NormalModel normal_model_flag(const std::string& text);
+
+// The medium solver named by an --integrator flag (its allowed values are checked by CLI11).
+medium::IntegratorKind integrator_flag(const std::string& text);
+// One help text for every --integrator flag; `what` says where the choice applies.
+std::string integrator_help(const std::string& what);
 
 // The representative radius of a card's size distribution for single-pair commands: half the
 // Sauter diameter (the monodisperse bed with the same surface per volume).

@@ -179,8 +179,7 @@ void run(const CompareOptions& o) {
     request.die.die_diameter = scenario.die.diameter;
     request.die.initial_height = number(dem, "initial_height_m", summary_path) * d0 / start_density;
     request.die.wall_friction = card.material.wall_friction;
-    const medium::IntegratorKind kind =
-        o.integrator == "odeint" ? medium::IntegratorKind::odeint : medium::IntegratorKind::cvode;
+    const medium::IntegratorKind kind = integrator_flag(o.integrator);
     std::vector<MediumRun> runs{{"linear", linear, {}, {}, 0.0}};
     if (!o.start_density) runs.push_back({"neighbour-shell", shell, {}, {}, 0.0});
     if (!o.closure_file.empty()) {
@@ -380,7 +379,8 @@ void add_compare(CLI::App& app) {
     sub->add_option("--scenario", o->scenario, "scenario card (die, protocol, [dem], [medium])")->required();
     sub->add_option("--dem-run", o->dem_run, "an existing `granpress dem` output directory (default: run DEM)");
     sub->add_option("--out-dir", o->out_dir, "output directory")->required();
-    sub->add_option("--integrator", o->integrator, "medium integrator")->check(CLI::IsMember({"cvode", "odeint"}));
+    sub->add_option("--integrator", o->integrator, "medium solver (default cvode; cohortwise: the same curve, faster)")
+        ->check(CLI::IsMember({"cohortwise", "cvode", "odeint"}));
     sub->add_option("--threads", o->threads, "DEM threads (default: all)");
     sub->add_option("--start-density", o->start_density,
                     "start the medium from the DEM bed at this density (after rearrangement; linear closure only)");

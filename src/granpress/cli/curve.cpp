@@ -22,7 +22,7 @@ namespace {
 
 struct CurveOptions {
     std::string material, scenario, closure_file, to_pressure, radius, out, plot, json;
-    std::string model = "thornton-ning-capped", closure, integrator = "cvode";
+    std::string model = "thornton-ning-capped", closure, integrator = "cohortwise";
     std::optional<double> to_density, initial_density, initial_coordination, coordination_slope;
     std::optional<int> orientation_nodes, gap_nodes, size_classes;
     bool unload = false, no_unload = false, reload = false, no_reload = false;
@@ -88,9 +88,7 @@ void run(const CurveOptions& o) {
     std::vector<std::string> model_names;
     if (o.model == "both") model_names = {"thornton-ning-capped", "thornton-ning"};
     else model_names = {o.model};
-    const medium::IntegratorKind kind = o.integrator == "cvode"    ? medium::IntegratorKind::cvode
-                                        : o.integrator == "odeint" ? medium::IntegratorKind::odeint
-                                                                   : medium::IntegratorKind::algebraic;
+    const medium::IntegratorKind kind = integrator_flag(o.integrator);
 
     std::vector<medium::Curve> curves;
     std::vector<double> solve_seconds;
@@ -247,8 +245,8 @@ void add_curve(CLI::App& app) {
     models.push_back("both");
     sub->add_option("--model", o->model, "normal law (both: capped and original)")->check(CLI::IsMember(models));
     sub->add_option("--closure", o->closure, "coordination closure")->check(CLI::IsMember({"linear", "neighbour-shell"}));
-    sub->add_option("--integrator", o->integrator, "cvode, odeint, or algebraic (frictionless closed form)")
-        ->check(CLI::IsMember({"cvode", "odeint", "algebraic"}));
+    sub->add_option("--integrator", o->integrator, integrator_help("medium solver"))
+        ->check(CLI::IsMember({"cohortwise", "cvode", "odeint", "algebraic"}));
     sub->add_option("--points", o->points, "output points per phase")->check(CLI::Range(2, 100000));
     sub->add_option("--radius", o->radius, "one granule radius with units (a monodisperse bed), e.g. \"200 um\"");
     sub->add_option("--initial-density", o->initial_density, "D0")->check(CLI::Range(0.01, 0.99));

@@ -101,9 +101,7 @@ void run_bed(const BedOptions& o) {
     setup.start = card.material;
     setup.free = free_parameters(o.free);
     setup.request.points = o.points;
-    setup.integrator = o.integrator == "odeint"      ? medium::IntegratorKind::odeint
-                       : o.integrator == "algebraic" ? medium::IntegratorKind::algebraic
-                                                     : medium::IntegratorKind::cvode;
+    setup.integrator = integrator_flag(o.integrator);
     if (!o.scenario.empty()) {
         const io::ScenarioCard scenario = io::load_scenario_card(o.scenario);
         if (scenario.medium) io::read_medium_card(*scenario.medium, setup.settings);
@@ -182,8 +180,9 @@ void add_fit(CLI::App& app) {
     bed->add_option("--material", b->material, "material card: start values and fixed parameters")->required();
     bed->add_option("--scenario", b->scenario, "scenario card whose [medium] section sets the medium");
     bed->add_option("--free", b->free, "parameters to fit, comma-separated: Py, kappa_e, E");
-    bed->add_option("--integrator", b->integrator, "forward-model solver (algebraic: frictionless cards only)")
-        ->check(CLI::IsMember({"cvode", "odeint", "algebraic"}));
+    bed->add_option("--integrator", b->integrator, "forward-model solver (default cvode; cohortwise gives the same "
+                                                   "curves to 1e-8, many times faster; algebraic: frictionless cards only)")
+        ->check(CLI::IsMember({"cohortwise", "cvode", "odeint", "algebraic"}));
     bed->add_option("--points", b->points, "output points per phase of the forward model")->check(CLI::Range(50, 100000));
     bed->add_option("--json", b->json, "fitted values, 95% confidence intervals and residual (JSON)");
     bed->add_option("--out", b->out, "CSV of the measured and fitted curves");

@@ -23,7 +23,7 @@ namespace granpress::cli::commands {
 namespace {
 
 struct ScreenOptions {
-    std::string grid, out, markdown, integrator = "odeint";
+    std::string grid, out, markdown, integrator = "cohortwise";
     int threads = 1;
     int points = 60;
     int dem_check = 0;
@@ -112,9 +112,7 @@ analysis::ScreenSetup setup_from(const io::ScreenCard& grid, const ScreenOptions
     setup.request.unload = p.unload;
     setup.request.reload = false;  // a screen reports the first load–unload cycle
     setup.request.points = o.points;
-    setup.integrator = o.integrator == "odeint"      ? medium::IntegratorKind::odeint
-                       : o.integrator == "algebraic" ? medium::IntegratorKind::algebraic
-                                                     : medium::IntegratorKind::cvode;
+    setup.integrator = integrator_flag(o.integrator);
     setup.die = grid.scenario.die;
     setup.fill = grid.scenario.fill;
     setup.target_pressures = grid.target_pressures;
@@ -268,10 +266,8 @@ void add_screen(CLI::App& app) {
     sub->add_option("--out", o->out, "CSV table (one row per formulation)")->required();
     sub->add_option("--markdown", o->markdown, "the same table as Markdown");
     sub->add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 256));
-    sub->add_option("--integrator", o->integrator,
-                    "odeint (default: the faster of the two, agreeing with cvode to 1e-8), cvode, or algebraic "
-                    "(frictionless grids only: closed form)")
-        ->check(CLI::IsMember({"cvode", "odeint", "algebraic"}));
+    sub->add_option("--integrator", o->integrator, integrator_help("medium solver of every row"))
+        ->check(CLI::IsMember({"cohortwise", "cvode", "odeint", "algebraic"}));
     sub->add_option("--points", o->points, "output points per phase of each curve")->check(CLI::Range(10, 100000));
     sub->add_option("--dem-check", o->dem_check,
                     "also run DEM (the grid's scenario) on K rows, the extremes of the grid, in dem_* columns")

@@ -146,7 +146,7 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
     for (const auto& p : model.pairs)
         if (p.law.tangential.friction > 0.0)
             throw InputError("the algebraic (closed-form) solver is the frictionless oracle: the material has "
-                             "sliding_friction > 0; use --integrator cvode or odeint");
+                             "sliding_friction > 0; use --integrator cohortwise, cvode or odeint");
     Curve curve;
     curve.stats.name = "algebraic";
     const Evaluator e(model, request.die);

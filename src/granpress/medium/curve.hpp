@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "granpress/medium/die_wall.hpp"
@@ -29,6 +30,13 @@ inline constexpr const char* integrator_name(IntegratorKind k) {
     case IntegratorKind::cohortwise: return "cohortwise";
     }
     return "?";
+}
+// The integrator named on a command line or in a card (nullopt: no such name).
+inline std::optional<IntegratorKind> integrator_from_name(std::string_view name) {
+    for (IntegratorKind k : {IntegratorKind::cohortwise, IntegratorKind::cvode, IntegratorKind::odeint,
+                             IntegratorKind::algebraic})
+        if (name == integrator_name(k)) return k;
+    return std::nullopt;
 }
 
 struct CurveRequest {
