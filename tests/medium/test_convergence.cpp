@@ -85,3 +85,12 @@ TEST_CASE("node doubling with friction at the cards' full resolution (births, 3 
     CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::odeint, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }
+
+TEST_CASE("node doubling with friction at the cards' full resolution, cohort-wise (fast enough for the default suite)",
+          "[medium][convergence]") {
+    MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
+    s.size_classes = 3;
+    double recovery = 0.0;
+    CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::cohortwise, recovery) < 5e-3);
+    CHECK(recovery < 5e-3);
+}
