@@ -65,7 +65,8 @@ TEST_CASE("unloading: ξ falls by the closed-form sliding displacement r b asinh
     double worst = 0.0;
     for (const Cohort& c : model.cohorts) {
         const CohortGeometry g = cohort_geometry(pair.contact_distance, c.initial_distance, c.orientation_cosine);
-        for (auto [a, b] : {std::pair{0.62, 0.95}, std::pair{0.8, 0.8000001}, std::pair{0.7, 1.0}}) {
+        for (auto [a, b] : {std::pair{0.62, 0.95}, std::pair{0.8, 0.8000001}, std::pair{0.7, 1.0}, std::pair{0.7, 0.703},
+                              std::pair{0.9, 0.91}}) {
             const double closed = tangential_displacement_change(g, a, stretch_factor(a, g.cosine), b,
                                                                  stretch_factor(b, g.cosine));
             const double exact = adaptive({&pair, &c, {}, false}, b, a, {});

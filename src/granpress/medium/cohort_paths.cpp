@@ -77,7 +77,9 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
     breakpoints_ahead_.reserve(4);
 }
 
-CohortPoint CohortPaths::evaluate(std::size_t k, double stretch) const {
+// Inlined into the per-node loops, so that consecutive cohorts' square roots overlap (as in the
+// algebraic oracle's loop); called out of line it costs twice as much per cohort.
+[[gnu::always_inline]] inline CohortPoint CohortPaths::evaluate(std::size_t k, double stretch) const {
     return evaluate_cohort(*terms_[k].pair, *terms_[k].cohort, problem_.history(k), stretch);
 }
 

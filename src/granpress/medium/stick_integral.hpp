@@ -41,12 +41,17 @@ inline double cohort_overlap(const CohortGeometry& g, double stretch) {
 
 // u(λb) − u(λa) with s = s(λ, c) at both ends, written without cancellation:
 // asinh x − asinh y = asinh(x√(1+y²) − y√(1+x²)) and λb sa − λa sb = b²(λb² − λa²)/(λb sa + λa sb).
+// Over one scan interval the argument is ~cΔλ ≤ 0.01, where four terms of the series are exact to
+// rounding (the next is 35x⁹/1152 ≤ 3e-18 x) and cost a fifth of std::asinh.
 inline double tangential_displacement_change(const CohortGeometry& g, double stretch_a, double factor_a,
                                              double stretch_b, double factor_b) {
     const double denominator = stretch_b * factor_a + stretch_a * factor_b;
     if (!(denominator > 0.0)) return 0.0;
-    return g.initial_distance * g.sine *
-           std::asinh(g.cosine * (stretch_b - stretch_a) * (stretch_b + stretch_a) / denominator);
+    const double x = g.cosine * (stretch_b - stretch_a) * (stretch_b + stretch_a) / denominator;
+    const double x2 = x * x;
+    const double asinh = std::abs(x) < 0.01 ? x * (1.0 - x2 * (1.0 / 6.0 - x2 * (3.0 / 40.0 - x2 * (5.0 / 112.0))))
+                                            : std::asinh(x);
+    return g.initial_distance * g.sine * asinh;
 }
 
 // tan θ of the pair at overlap δ: s = (D − δ)/r, λ² = 1 − (1 − s²)/c², with 1 − s = (r − D + δ)/r.
