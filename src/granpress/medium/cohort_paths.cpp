@@ -87,8 +87,8 @@ bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const { return
 
 double CohortPaths::loading_increment(std::size_t k, double from, double to) const {
     const CohortGeometry& g = geometry_[k];
-    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-    return loading_stick_increment(g, pair.law.normal, problem_.history(k), pair.law.tangential.stiffness_per_radius,
+    const contact::ContactLaw& law = terms_[k].pair->law;
+    return loading_stick_increment(g, law.normal, problem_.history(k), law.tangential.stiffness_per_radius,
                                    cohort_overlap(g, from), cohort_overlap(g, to), stick_panels(to - from), evaluations_);
 }
 

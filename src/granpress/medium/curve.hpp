@@ -72,8 +72,8 @@ struct CurvePoint {
 
 struct SolverStats {
     std::string name;
-    long steps = 0;
-    long rhs_evaluations = 0;
+    long steps = 0;            // integrator steps; cohortwise: cohort advances over scan intervals
+    long rhs_evaluations = 0;  // right-hand sides; cohortwise: nodes of the loading stick quadrature
     long events = 0;              // roots located (slip onset, re-stick, stop conditions)
     long breakpoints = 0;         // closed-form onset / cap / contact-loss stretches visited
     long reinitialisations = 0;   // integrator restarts at mode switches
