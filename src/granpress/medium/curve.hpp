@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "granpress/medium/die_wall.hpp"
@@ -17,9 +18,25 @@ inline constexpr const char* phase_name(Phase p) {
     return p == Phase::load ? "load" : p == Phase::unload ? "unload" : "reload";
 }
 
-enum class IntegratorKind { algebraic, cvode, odeint };
+// algebraic: the frictionless closed form (the oracle); cvode, odeint: the whole-bed ODE integrated
+// by SUNDIALS CVODE or Boost.Odeint; cohortwise: every cohort's closed-form stick/slip solution with
+// its own events, summed on the nodes (cohortwise_phase.hpp), with or without friction.
+enum class IntegratorKind { algebraic, cvode, odeint, cohortwise };
 inline constexpr const char* integrator_name(IntegratorKind k) {
-    return k == IntegratorKind::algebraic ? "algebraic" : k == IntegratorKind::cvode ? "cvode" : "odeint";
+    switch (k) {
+    case IntegratorKind::algebraic: return "algebraic";
+    case IntegratorKind::cvode: return "cvode";
+    case IntegratorKind::odeint: return "odeint";
+    case IntegratorKind::cohortwise: return "cohortwise";
+    }
+    return "?";
+}
+// The integrator named on a command line or in a card (nullopt: no such name).
+inline std::optional<IntegratorKind> integrator_from_name(std::string_view name) {
+    for (IntegratorKind k : {IntegratorKind::cohortwise, IntegratorKind::cvode, IntegratorKind::odeint,
+                             IntegratorKind::algebraic})
+        if (name == integrator_name(k)) return k;
+    return std::nullopt;
 }
 
 struct CurveRequest {
@@ -29,7 +46,7 @@ struct CurveRequest {
     bool reload = false;
     int points = 100;  // output points per phase (the events and phase ends are added)
     DieColumn die;     // die-wall friction (Janssen); diameter 0 = none
-    double relative_tolerance = 1e-8;  // integrators (CVODE, Odeint)
+    double relative_tolerance = 1e-8;  // integrators (CVODE, Odeint); cohortwise is exact to rounding
     // With friction: integrate each cohort alone (they are independent under strain control) and
     // locate the stop with the whole bed only on the bracketing output interval. false: the whole
     // bed as one system throughout (the reference path; its cost grows as cohorts² × events).
@@ -55,8 +72,8 @@ struct CurvePoint {
 
 struct SolverStats {
     std::string name;
-    long steps = 0;
-    long rhs_evaluations = 0;
+    long steps = 0;            // integrator steps; cohortwise: cohort advances over scan intervals
+    long rhs_evaluations = 0;  // right-hand sides; cohortwise: nodes of the loading stick quadrature
     long events = 0;              // roots located (slip onset, re-stick, stop conditions)
     long breakpoints = 0;         // closed-form onset / cap / contact-loss stretches visited
     long reinitialisations = 0;   // integrator restarts at mode switches
@@ -100,7 +117,7 @@ double loading_end_stretch(const MediumModel& model, const CurveRequest& request
 // Where frictionless unloading from `peak_stretch` falls to `threshold` (upper-punch pressure).
 double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold);
 
-// Any solver: algebraic (frictionless only), CVODE or Odeint.
+// Any solver: algebraic (frictionless only), CVODE, Odeint or cohortwise.
 Curve run_curve(const MediumModel& model, const CurveRequest& request, IntegratorKind kind);
 
 }  // namespace granpress::medium

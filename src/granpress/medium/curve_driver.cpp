@@ -1,10 +1,12 @@
-// The protocol driver for the integrators (DESIGN 1.6): phases load → unload → reload, each
-// integrated in λ from breakpoint to breakpoint; events (slip onset, re-stick, stop) by the
-// integrator's root finding; a restart of the integrator at every mode switch.
-// Two paths with the same physics and events: the whole bed as one system (integrate_phase), and
-// with friction by default cohort by cohort (decoupled_phase) — the cohorts are independent under
-// strain control, so one restart per event costs one cohort instead of the whole bed; the stop is
-// then located by the whole bed on the one output interval that brackets it.
+// The protocol driver (DESIGN 1.6): phases load → unload → reload, each integrated in λ from
+// breakpoint to breakpoint; events (slip onset, re-stick, stop) by the integrator's root finding; a
+// restart of the integrator at every mode switch.
+// Three paths with the same physics and the same mode decisions (CompactionProblem's): the whole bed
+// as one system (integrate_phase); with friction by default cohort by cohort through the same
+// integrators (decoupled_phase) — the cohorts are independent under strain control, so one restart
+// per event costs one cohort instead of the whole bed, and the stop is located by the whole bed on
+// the one output interval that brackets it; and cohort-wise in closed form (cohortwise_phase.cpp,
+// IntegratorKind::cohortwise), no integrator at all.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -15,9 +17,11 @@
 #include "granpress/core/error.hpp"
 #include "granpress/core/memory_budget.hpp"
 #include "granpress/material/process.hpp"
+#include "granpress/medium/cohortwise_phase.hpp"
 #include "granpress/medium/compaction_problem.hpp"
 #include "granpress/medium/cvode_integrator.hpp"
 #include "granpress/medium/odeint_integrator.hpp"
+#include "granpress/medium/phase_grid.hpp"
 
 namespace granpress::medium {
 namespace {
@@ -54,11 +58,6 @@ std::vector<Target> targets(double from, double limit, double direction, const s
     }
     return merged;
 }
-
-struct PhaseEnd {
-    double stretch;
-    bool stopped;  // the stop event fired (else the limit was reached)
-};
 
 PhaseEnd integrate_phase(CompactionProblem& problem, Integrator& integrator, Curve& curve, std::vector<double>& y,
                          std::vector<int>& flags, Phase phase, double from, double limit, double grid_end,
@@ -144,15 +143,7 @@ PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrat
     problem.begin_phase(phase, from, y.data());
     if (curve.points.empty()) curve.points.push_back(problem.point(from, y.data()));
     const double direction = problem.direction();
-    // Scan nodes: the output grid up to grid_end, then on to the limit at the same spacing.
-    std::vector<double> nodes;
-    const int n = std::max(points, 2);
-    const double spacing = (grid_end - from) / (n - 1);
-    for (int i = 1; i < n; ++i) nodes.push_back(from + spacing * i);
-    if (spacing != 0.0)
-        for (double l = grid_end + spacing; direction < 0.0 ? l > limit : l < limit; l += spacing) nodes.push_back(l);
-    while (!nodes.empty() && (direction < 0.0 ? nodes.back() <= limit : nodes.back() >= limit)) nodes.pop_back();
-    nodes.push_back(limit);
+    const std::vector<double> nodes = scan_nodes(from, limit, grid_end, points, direction);
     const std::size_t cohorts = problem.cohort_count(), count = nodes.size();
     require_memory(static_cast<double>(count) * static_cast<double>(cohorts) * (sizeof(double) + sizeof(TangentialMode)),
                    fmt::format("the cohort-by-cohort pass ({} cohorts x {} scan nodes)", cohorts, count),
@@ -225,10 +216,11 @@ PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrat
         }
         problem.set_modes(node_modes);
     };
+    // Pass A left every cohort in its mode at the phase end: the phase start needs its own.
+    problem.set_modes(start_modes);
     double previous_stretch = from, previous_pressure = problem.upper_pressure(from, y.data());
-    const std::vector<TangentialMode> modes_at_start = start_modes;
     std::vector<double> previous_y = y;
-    std::vector<TangentialMode> previous_modes = modes_at_start;
+    std::vector<TangentialMode> previous_modes = start_modes;
     for (std::size_t i = 0; i < count; ++i) {
         load_node(i);
         const double pressure = problem.upper_pressure(nodes[i], full.data());
@@ -242,8 +234,7 @@ PhaseEnd decoupled_phase(CompactionProblem& problem, Integrator& cohort_integrat
                                                  nodes[i], stop_pressure, 2, false);
             return {end.stretch, true};
         }
-        const bool output = i + 1 < static_cast<std::size_t>(n) || i + 1 == count;
-        if (output) curve.points.push_back(problem.point(nodes[i], full.data()));
+        if (output_node(i, count, points)) curve.points.push_back(problem.point(nodes[i], full.data()));
         previous_stretch = nodes[i];
         previous_pressure = pressure;
         previous_y = full;
@@ -270,15 +261,22 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
         if (kind == IntegratorKind::cvode) return std::make_unique<CvodeIntegrator>(request.relative_tolerance);
         return std::make_unique<OdeintIntegrator>(request.relative_tolerance);
     };
-    std::unique_ptr<Integrator> integrator = make(), cohort_integrator = make();
+    const bool cohortwise = kind == IntegratorKind::cohortwise;
+    std::unique_ptr<Integrator> integrator, cohort_integrator;
+    if (!cohortwise) integrator = make(), cohort_integrator = make();
 
     Curve curve;
     curve.stats.name = integrator_name(kind);
     CompactionProblem problem(model, request.die);
     std::vector<double> y(static_cast<std::size_t>(problem.size()), 0.0);
     std::vector<int> flags(static_cast<std::size_t>(problem.root_count()), 0);
-    const bool decoupled = request.cohort_by_cohort && problem.frictional();
+    std::unique_ptr<CohortPaths> paths;
+    if (cohortwise) paths = std::make_unique<CohortPaths>(model, problem);
+    const bool decoupled = !cohortwise && request.cohort_by_cohort && problem.frictional();
     auto phase_run = [&](Phase phase, double from, double limit, double grid_end, double stop) {
+        if (cohortwise)
+            return cohortwise_phase(problem, *paths, request.die, curve, y, phase, from, limit, grid_end, stop,
+                                    request.points);
         if (decoupled)
             return decoupled_phase(problem, *cohort_integrator, *integrator, curve, y, flags, phase, from, limit,
                                    grid_end, stop, request.points);
@@ -318,8 +316,8 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
                 throw InputError("reloading cannot reach the target pressure again below the highest modelled density");
         }
     }
-    integrator->add_stats(curve.stats);
-    cohort_integrator->add_stats(curve.stats);
+    if (paths) paths->add_stats(curve.stats);
+    else integrator->add_stats(curve.stats), cohort_integrator->add_stats(curve.stats);
     if (decoupled) curve.stats.name += " (cohort by cohort)";
     return curve;
 }
