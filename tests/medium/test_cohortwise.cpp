@@ -162,7 +162,7 @@ TEST_CASE("cohortwise, monotone loading: each cohort's tangential force equals t
     }
 }
 
-TEST_CASE("cohortwise, frictionless: the closed form along load–unload; CVODE on reload", "[medium][cohortwise]") {
+TEST_CASE("cohortwise, frictionless: the closed form along load–unload, CVODE on reload", "[medium][cohortwise]") {
     for (double slope : {0.0, 12.0}) {
         INFO("slope " << slope);
         Material m = test_material(0.0);
