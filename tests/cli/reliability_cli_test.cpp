@@ -29,7 +29,9 @@ TEST_CASE("granpress curve: cohorts or a scan grid beyond memory are refused wit
     CHECK(cohorts.exit_code == 2);
     CHECK_THAT(cohorts.err, Catch::Contains("cohorts (2080 class pairs x 1025 gap nodes x 1024 orientation nodes) needs about") &&
                                 Catch::Contains("reduce size_classes, gap_nodes or orientation_nodes"));
-    const Run scan = run_granpress(base + " --points 100000", scratch);
+    // The scan grid is the cohort-by-cohort integrators' store (cohorts x nodes); the default cohortwise
+    // solver keeps one state per cohort and never needs it.
+    const Run scan = run_granpress(base + " --points 100000 --integrator cvode", scratch);
     CHECK(scan.exit_code == 2);
     CHECK_THAT(scan.err, Catch::Contains("the cohort-by-cohort pass") && Catch::Contains("reduce the node counts or --points"));
 }
