@@ -157,8 +157,8 @@ TEST_CASE("cohortwise, monotone loading: each cohort's tangential force equals t
         }
         CHECK(sliding > 0);
         CHECK(sticking > 0);
-        // The oracle bisects its events to ~1e-12 in λ; the integrators pass at 1e-6.
-        CHECK(worst < 1e-9 * largest);
+        // Both are exact up to the oracle's bisection (1e-15 measured); the integrators pass at 1e-6.
+        CHECK(worst < 1e-12 * largest);
     }
 }
 
@@ -176,7 +176,7 @@ TEST_CASE("cohortwise, frictionless: the closed form along load–unload, CVODE 
         const Agreement closed = compare(fast, oracle);
         CHECK(closed.phases == 3u);
         CHECK(closed.matched > 100);
-        CHECK(closed.worst < 1e-10);
+        CHECK(closed.worst < 1e-12);  // the same closed form up to rounding (1e-14 measured)
         CHECK(fast.points.back().punch_work == Approx(oracle.points.back().punch_work).epsilon(1e-9));
         // Reloading: the closed form keeps every history, the problem forgets those separated by more
         // than g_hist (DESIGN 1.2): compare with CVODE, which solves the same problem.
@@ -184,6 +184,6 @@ TEST_CASE("cohortwise, frictionless: the closed form along load–unload, CVODE 
         const Agreement a = compare(run_curve(model, request, IntegratorKind::cohortwise),
                                     run_curve(model, request, IntegratorKind::cvode));
         CHECK(a.phases == 7u);
-        CHECK(a.worst < 1e-9);
+        CHECK(a.worst < 1e-9);  // 6e-14 measured: CVODE integrates only the punch work here
     }
 }
