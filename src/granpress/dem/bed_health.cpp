@@ -15,6 +15,14 @@ constexpr const char* smaller_step =
     "lower [dem] time_step_factor (or raise density_scaling) and check the card's moduli";
 }  // namespace
 
+double kinetic_noise_floor(const Simulation& sim, double gravity, double punch_speed) {
+    const Particles& p = sim.particles();
+    double floor = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        floor += 1e-3 * p.mass[i] * (gravity * 2.0 * p.radius[i] + punch_speed * punch_speed);
+    return floor;
+}
+
 void check_bed_health(const Simulation& sim, double energy_supplied, double energy_floor) {
     const Particles& p = sim.particles();
     const auto where = [&] { return fmt::format("at step {} (t = {:.6g} s)", sim.step_count(), sim.time()); };

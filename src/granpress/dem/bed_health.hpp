@@ -12,4 +12,8 @@ namespace granpress::dem {
 // weight times a granule diameter, say), so that a bed at rest with nothing supplied passes.
 void check_bed_health(const Simulation& sim, double energy_supplied, double energy_floor);
 
+// The energy_floor of every caller: a thousandth of lifting each granule by its diameter and of
+// moving it at the punch speed, J (a kinetic energy below it is noise, not a blow-up).
+double kinetic_noise_floor(const Simulation& sim, double gravity, double punch_speed);
+
 }  // namespace granpress::dem

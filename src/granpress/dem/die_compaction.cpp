@@ -155,15 +155,10 @@ private:
     }
 
     CurveRow row_of(const std::string& phase) {
-        // Checked before every row, so that no row of a diverged bed is ever written. A kinetic
-        // energy below a thousandth of lifting the bed by one granule is noise, not a blow-up.
-        double energy_floor = 0.0;
-        for (std::size_t i = 0; i < sim().particles().size(); ++i)
-            energy_floor += 1e-3 * sim().particles().mass[i] *
-                            (in_.settings.gravity * 2.0 * sim().particles().radius[i] +
-                             in_.protocol.punch_speed * in_.protocol.punch_speed);
+        // Checked before every row, so that no row of a diverged bed is ever written.
         check_bed_health(sim(), p_.energy_at_start + (sim().punch_work() - p_.work_at_start) +
-                                    (p_.gravity_energy_at_start - sim().gravitational_energy()), energy_floor);
+                                    (p_.gravity_energy_at_start - sim().gravitational_energy()),
+                         kinetic_noise_floor(sim(), in_.settings.gravity, in_.protocol.punch_speed));
         CurveRow row;
         row.bed = measure_bed(sim());
         row.phase = phase;

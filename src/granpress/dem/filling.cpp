@@ -103,12 +103,9 @@ bool settle_step(Simulation& sim, Settling& s, const FillSettings& fill, double 
     if (out.steps % check) return false;
     // The spheres fall from rest: gravity can have given them at most their weight times the
     // column height (the springs start unloaded, the spheres inserted apart).
-    double weight_times_height = 0.0, energy_floor = 0.0;
-    for (std::size_t i = 0; i < sim.particles().size(); ++i) {
-        weight_times_height += sim.particles().mass[i] * gravity * out.column_height;
-        energy_floor += 1e-3 * sim.particles().mass[i] * gravity * 2.0 * sim.particles().radius[i];
-    }
-    check_bed_health(sim, weight_times_height, energy_floor);
+    double weight_times_height = 0.0;
+    for (double m : sim.particles().mass) weight_times_height += m * gravity * out.column_height;
+    check_bed_health(sim, weight_times_height, kinetic_noise_floor(sim, gravity, 0.0));
     const double elapsed = sim.time() - s.start_time;
     out.kinetic_ratio = kinetic_ratio(sim, gravity);
     if (on_check) on_check(out.kinetic_ratio);
