@@ -91,8 +91,13 @@ include(Catch)
 # ctest -j2 runs two-thread DEM cases side by side on two cores: OpenMP's default spin-waiting at
 # the per-step barriers then makes them several times slower than one thread; tests wait passively.
 set(no_case_ran "No test cases matched|No tests ran")
-catch_discover_tests(granpress_tests TEST_SPEC "~[slow]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+catch_discover_tests(granpress_tests TEST_SPEC "~[slow]~[long]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   PROPERTIES FAIL_REGULAR_EXPRESSION "${no_case_ran}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+# [long]: the longest cases of the default suite (whole DEM runs, several of them per case). The
+# sanitizer run (scripts/sanitize.sh) leaves them out: shorter cases (die-tiny runs, resume, round
+# trips) run the same engine code there at a fraction of the cost.
+catch_discover_tests(granpress_tests TEST_SPEC "[long]~[slow]" WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  PROPERTIES LABELS long FAIL_REGULAR_EXPRESSION "${no_case_ran}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 catch_discover_tests(granpress_tests TEST_SPEC "[slow]" TEST_PREFIX "slow: " WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   PROPERTIES LABELS slow FAIL_REGULAR_EXPRESSION "${no_case_ran}" ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 # The DEM snapshots read by VTK itself (Debian's python3-vtk9: the system Python, not a venv's);

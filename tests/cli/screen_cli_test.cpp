@@ -57,7 +57,7 @@ TEST_CASE("screen: SIGINT leaves a .partial table, no final table, exit 130", "[
     CHECK(partial.cells.size() < 2000);
 }
 
-TEST_CASE("screen --dem-check runs DEM beside the medium on the extreme rows", "[cli][screen]") {
+TEST_CASE("screen --dem-check runs DEM beside the medium on the extreme rows", "[cli][screen][long]") {
     Scratch scratch("screen_dem");
     const std::string root = fs::current_path().string();
     const auto grid = scratch.write("grid.toml", "base = \"" + root + "/models/materials/mcc-granules.toml\"\nscenario = \"" +

@@ -42,7 +42,7 @@ fs::path fresh_dir(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("granpress dem runs the small scenario end to end and matches the golden curve", "[dem][cli][golden]") {
+TEST_CASE("granpress dem runs the small scenario end to end and matches the golden curve", "[dem][cli][golden][long]") {
     // The command recorded in data/reference/die-small/README.md (output directory aside).
     const fs::path dir = fresh_dir("granpress-dem-small");
     const std::string command_args = "dem --material models/materials/mcc-granules.toml --scenario "

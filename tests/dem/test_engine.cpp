@@ -268,7 +268,7 @@ TEST_CASE("a die run on threads: 2 threads twice give the same bits, and 1 threa
     CHECK(same_bits(two, one));
 }
 
-TEST_CASE("rebuilding the neighbour list every step changes nothing", "[dem][engine]") {
+TEST_CASE("rebuilding the neighbour list every step changes nothing", "[dem][engine][long]") {
     DieRunInput in = small_run();
     const auto lazy = run_curve(in);
     in.settings.rebuild_every = 1;
@@ -281,7 +281,7 @@ TEST_CASE("rebuilding the neighbour list every step changes nothing", "[dem][eng
     CHECK(same_bits(lazy, run_curve(in)));
 }
 
-TEST_CASE("the filling is reproducible from its seed", "[dem][engine]") {
+TEST_CASE("the filling is reproducible from its seed", "[dem][engine][long]") {
     DieRunInput in = small_run();
     in.protocol.target_pressure = 1e6;
     in.protocol.unload = false;
