@@ -49,6 +49,6 @@ TEST_CASE("granpress dem: spheres through each other stop the run with exit 3, n
                                     quoted(packing.string()) + " --out-dir " + quoted(run.string()),
                                 scratch);
     CHECK(r.exit_code == 3);
-    CHECK_THAT(r.err, Catch::Contains("particles 0 and 1 overlap by 0.00025 m, more than the smaller radius 0.0002 m"));
+    CHECK_THAT(r.err, Catch::Contains("particles 0 and 1 overlap by 0.00025 m, more than the radius 0.0002 m"));
     CHECK_FALSE(fs::exists(run / "curve.csv"));
 }

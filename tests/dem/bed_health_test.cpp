@@ -58,7 +58,7 @@ TEST_CASE("bed health: a non-finite particle is named with its field", "[dem][he
 
 TEST_CASE("bed health: spheres overlapping by more than a radius are caught", "[dem][health]") {
     const Simulation sim = pair_at(0.9 * radius, 0.05, false);
-    CHECK_THAT(failure(sim, 1e30), Catch::Contains("particles 0 and 1 overlap by 0.00011 m, more than the smaller radius 0.0001 m"));
+    CHECK_THAT(failure(sim, 1e30), Catch::Contains("particles 0 and 1 overlap by 0.00011 m, more than the radius 0.0001 m"));
 }
 
 TEST_CASE("bed health: kinetic energy beyond twice the energy supplied is caught", "[dem][health]") {
@@ -82,4 +82,20 @@ TEST_CASE("bed health: an integration far past its stability bound is stopped as
         message = failure(sim, supplied);
     }
     CHECK_THAT(message, Catch::StartsWith("diverged at step"));
+}
+
+TEST_CASE("bed health: an overlap beyond the radius tells a crushed granule from spheres driven through each other",
+          "[dem][health]") {
+    // At rest under the contact's own force: quasi-static, a crushed granule, not a divergence.
+    Simulation rest = pair_at(0.9 * radius, 0.05, false);
+    REQUIRE(rest.pairs().normal_force[0] > 0.0);
+    CHECK_THAT(failure(rest, 1e30), Catch::StartsWith("stopped at step 0") && Catch::Contains("the granule is crushed, not diverged") &&
+                                        Catch::Contains("closes at 0 m/s"));
+    // The same overlap closing at a speed whose kinetic energy rivals the contact's work F·δ: driven through.
+    Simulation fast = pair_at(0.9 * radius, 0.05, false);
+    const double mass = 0.5 * fast.particles().mass[0];  // the pair's effective mass
+    const double speed = std::sqrt(2.0 * fast.pairs().normal_force[0] * 1.1 * radius / mass);
+    fast.particles().velocity[0].x = 0.5 * speed;
+    fast.particles().velocity[1].x = -0.5 * speed;
+    CHECK_THAT(failure(fast, 1e30), Catch::StartsWith("diverged at step 0") && Catch::Contains("passed through each other"));
 }

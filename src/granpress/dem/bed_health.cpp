@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -37,24 +39,55 @@ void check_bed_health(const Simulation& sim, double energy_supplied, double ener
             throw NumericalError(fmt::format("diverged {}: particle {} has a non-finite {}; {}", where(), i, field,
                                              smaller_step));
     }
+    // An overlap beyond the radius has two causes, told apart by the energy of the approach: spheres
+    // driven through each other by an unstable integration close at a speed whose kinetic energy
+    // is comparable to the contact's work F·δ; a granule crushed quasi-statically in a load-bearing
+    // column closes at the punch's pace, millions of times less. Either way no row is written: the
+    // law has no meaning there.
+    const auto overlap_failure = [&](const std::string& what, double overlap, double radius, double force,
+                                     double approach_speed, double mass) {
+        const double approach_energy = 0.5 * mass * approach_speed * approach_speed;
+        if (!(force > 0.0) || approach_energy > 1e-3 * force * overlap)
+            return NumericalError(fmt::format("diverged {}: {} by {:.4g} m, more than the radius {:.4g} m (the spheres "
+                                              "passed through each other); {}, or lower the punch speed",
+                                              where(), what, overlap, radius, smaller_step));
+        const DieWalls& walls = sim.walls();
+        std::string column;
+        if (walls.is_on(Wall::upper_punch)) {
+            const double largest = *std::max_element(p.radius.begin(), p.radius.end());
+            column = fmt::format(" The bed is {:.3g} largest granule diameters tall, so a few columns of granules carry "
+                                 "the punch: use more granules (or a narrower die) for this size distribution, or a "
+                                 "lower target pressure.", walls.height() / (2.0 * largest));
+        }
+        return NumericalError(fmt::format(
+            "stopped {}: {} by {:.4g} m, more than the radius {:.4g} m: the granule is crushed, not diverged (it closes "
+            "at {:.3g} m/s under a normal force of {:.4g} N, {:.3g} MPa on its cross-section), and the contact law "
+            "has no meaning for overlaps beyond the radius.{}",
+            where(), what, overlap, radius, std::abs(approach_speed), force,
+            force / (std::numbers::pi * radius * radius) * 1e-6, column));
+    };
     const PairContacts& c = sim.pairs();
     for (std::size_t k = 0; k < c.size(); ++k) {
         const std::uint32_t i = c.first[k], j = c.second[k];
         const double smaller = std::min(p.radius[i], p.radius[j]);
         const double overlap = sim.pair_overlap(k);
-        if (overlap > smaller)
-            throw NumericalError(fmt::format(
-                "diverged {}: particles {} and {} overlap by {:.4g} m, more than the smaller radius {:.4g} m (the "
-                "spheres passed through each other); {}, or lower the punch speed",
-                where(), i, j, overlap, smaller, smaller_step));
+        if (overlap > smaller) {
+            const Vec3 normal = (p.position[j] - p.position[i]) * (1.0 / std::sqrt(norm2(p.position[j] - p.position[i])));
+            const double mass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+            throw overlap_failure(fmt::format("particles {} and {} overlap", i, j), overlap, smaller, c.normal_force[k],
+                                  dot(p.velocity[i] - p.velocity[j], normal), mass);
+        }
     }
     for (int w = 0; w < wall_count; ++w) {
+        const Wall wall = static_cast<Wall>(w);
         for (std::size_t i = 0; i < p.size(); ++i) {
-            const double overlap = sim.wall_overlap(static_cast<Wall>(w), i);
-            if (overlap > p.radius[i])
-                throw NumericalError(fmt::format("diverged {}: particle {} overlaps a wall by {:.4g} m, more than its "
-                                                 "radius {:.4g} m; {}, or lower the punch speed",
-                                                 where(), i, overlap, p.radius[i], smaller_step));
+            const double overlap = sim.wall_overlap(wall, i);
+            if (overlap > p.radius[i]) {
+                const WallGeometry g = wall_geometry(sim.walls(), wall, p.position[i], p.radius[i]);
+                throw overlap_failure(fmt::format("particle {} overlaps a wall", i), overlap, p.radius[i],
+                                      sim.wall_contacts(wall).normal_force[i], dot(p.velocity[i] - g.wall_velocity, g.normal),
+                                      p.mass[i]);
+            }
         }
     }
     // Contacts store or dissipate energy, never create it: more kinetic energy than was supplied

@@ -1,8 +1,10 @@
 #pragma once
 // Checks of a DEM state that no valid run can fail (issue 7): every particle finite, no contact
 // overlapping by more than the smaller radius, and no more kinetic energy than the work put into
-// the bed. A run that fails one has diverged: it stops with NumericalError (exit 3) naming the
-// step, the particle and what to change, before any row of the broken state is written.
+// the bed. A run that fails one has diverged — or, for an overlap beyond the radius reached
+// slowly under a large force, has crushed a granule past the contact law's range: it stops with
+// NumericalError (exit 3) saying which, naming the step, the particle and what to change, before
+// any row of the broken state is written.
 #include "granpress/dem/simulation.hpp"
 
 namespace granpress::dem {
