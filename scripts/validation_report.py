@@ -1,6 +1,8 @@
 """Writes docs/validation.md from the outputs of scripts/validation.sh (reads only; no physics here)."""
 import csv
 import json
+import os
+import re
 import sys
 
 work, scenario, figures = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -29,6 +31,17 @@ for law in laws:
     print(f"| {law} | {s['initial_density']:.4f} | {s['initial_coordination']:.3f} | {s['max_relative_density']:.4f} | "
           f"{s['elastic_recovery']:.4f} | {s['timing']['total_seconds']:.1f} |")
 
+crush = f"{work}/dem-thornton-ning-to-crush"
+if os.path.exists(f"{crush}/stderr.txt"):
+    last = list(csv.DictReader(open(f"{crush}/curve.csv.partial")))[-1]
+    message = open(f"{crush}/stderr.txt").read().strip().splitlines()[-1]
+    target = re.search(r"^target_density = (\S+)", open(f"{work}/scenario-original-law.toml").read(), re.M).group(1)
+    print(f"\nThe original law's DEM run towards D = 1.10 stopped at D = {float(last['relative_density']):.4f} "
+          f"(upper punch {float(last['upper_punch_pressure_Pa']) / 1e6:.1f} MPa, t = {float(last['time_s']):.4f} s) "
+          f"with an overlap beyond a granule's radius (`{crush}/`):\n\n> {message}\n\n"
+          f"That is where the uncapped law leaves its range: a plastic contact never stiffens, so a small granule "
+          f"between larger ones can be pressed through. The original law's comparison run is therefore loaded "
+          f"to D = {target} and unloaded.")
 print("\n## 2. Pressure against density, and the stages\n")
 for law in laws:
     print(f"### {law}\n")
@@ -64,25 +77,32 @@ for law in laws:
 print("\nTargets (issue 5), reported, not tuned: within 15 % in [0.70, 0.85] with the DEM-measured closure; "
       "speed-up ≥ 10^5×.\n")
 
+def transfer_table():
+    print("`compare --calibrate` on the MCC bed above writes its DEM-measured closures: N(r) of the filled bed, and "
+          "a linear Z(D) (Z at the medium's start density with the DEM's dZ/dD), from the fill and from D = 0.64. They "
+          "are used unchanged for a bed of another card (the MCC card made softer: E = 6 GPa, Py = 80 MPa) and of "
+          "another size distribution (the MCC card sieved to 300–500 µm), each against its own DEM run. Only the state "
+          "of each bed (fill density D0, or its DEM state at D = 0.64; die and sizes) comes from its own run. The rows "
+          "'own' use each bed's own DEM-measured closures, for reference. Axial pressure, RMS (max) relative error.\n")
+    print("| bed | medium start | closure from | closure | DEM D0 | ranges: RMS (max) |")
+    print("|---|---|---|---|---|---|")
+    for case, label in (("soft", "softer card"), ("narrow", "MCC 300–500 µm")):
+        for source in ("own", "closure", "closure-linear", "own-from-0.64", "closure-linear-from-0.64"):
+            m = load(f"{work}/transfer-{case}-{source}/metrics.json")
+            for closure, c in m["closures"].items():
+                cells = [f"[{r['label']}] {fmt(c['axial_pressure']['rms_relative_error'][r['label']])} "
+                         f"({fmt(c['axial_pressure']['max_relative_error'][r['label']])})" for r in m["density_ranges"]]
+                origin = "its own DEM" if source.startswith("own") else "the MCC bed"
+                print(f"| {label} | D = {m['medium_start_density']:.3f} | {origin} | {closure} | "
+                      f"{m['dem']['initial_density']:.4f} | {'; '.join(cells)} |")
+    print()
+
+
 print("## 4. Calibrated on one card, used on another\n")
-print("`compare --calibrate` on the MCC bed above writes its DEM-measured closures: N(r) of the filled bed, and "
-      "a linear Z(D) (Z at the medium's start density with the DEM's dZ/dD), from the fill and from D = 0.64. They "
-      "are used unchanged for a bed of another card (the MCC card made softer: E = 6 GPa, Py = 80 MPa) and of "
-      "another size distribution (the MCC card sieved to 300–500 µm), each against its own DEM run. Only the state "
-      "of each bed (fill density D0, or its DEM state at D = 0.64; die and sizes) comes from its own run. The rows "
-      "'own' use each bed's own DEM-measured closures, for reference. Axial pressure, RMS (max) relative error.\n")
-print("| bed | medium start | closure from | closure | DEM D0 | ranges: RMS (max) |")
-print("|---|---|---|---|---|---|")
-for case, label in (("soft", "softer card"), ("narrow", "MCC 300–500 µm")):
-    for source in ("own", "closure", "closure-linear", "own-from-0.64", "closure-linear-from-0.64"):
-        m = load(f"{work}/transfer-{case}-{source}/metrics.json")
-        for closure, c in m["closures"].items():
-            cells = [f"[{r['label']}] {fmt(c['axial_pressure']['rms_relative_error'][r['label']])} "
-                     f"({fmt(c['axial_pressure']['max_relative_error'][r['label']])})" for r in m["density_ranges"]]
-            origin = "its own DEM" if source.startswith("own") else "the MCC bed"
-            print(f"| {label} | D = {m['medium_start_density']:.3f} | {origin} | {closure} | "
-                  f"{m['dem']['initial_density']:.4f} | {'; '.join(cells)} |")
-print()
+if os.path.exists(f"{work}/transfer-soft-own/metrics.json"):
+    transfer_table()
+else:
+    print("Not run for this scenario (`validation.sh --no-transfer`); see `docs/validation-die-small.md` §4.\n")
 
 print("## 5. What the model cannot do\n")
 for law in laws[:1]:
