@@ -29,7 +29,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 struct CompareOptions {
-    std::string material, scenario, dem_run, out_dir, closure_file, integrator = "cvode";
+    std::string material, scenario, dem_run, out_dir, closure_file, integrator = "cohortwise";
     int threads = 0;
     bool calibrate = false;
     std::optional<double> start_density;
@@ -379,7 +379,7 @@ void add_compare(CLI::App& app) {
     sub->add_option("--scenario", o->scenario, "scenario card (die, protocol, [dem], [medium])")->required();
     sub->add_option("--dem-run", o->dem_run, "an existing `granpress dem` output directory (default: run DEM)");
     sub->add_option("--out-dir", o->out_dir, "output directory")->required();
-    sub->add_option("--integrator", o->integrator, "medium solver (default cvode; cohortwise: the same curve, faster)")
+    sub->add_option("--integrator", o->integrator, "medium solver (default cohortwise; cvode and odeint integrate the same curve, slower)")
         ->check(CLI::IsMember({"cohortwise", "cvode", "odeint"}));
     sub->add_option("--threads", o->threads, "DEM threads (default: all)");
     sub->add_option("--start-density", o->start_density,

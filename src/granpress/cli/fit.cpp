@@ -73,7 +73,7 @@ void run_single_granule(const SingleGranuleOptions& o) {
 }
 
 struct BedOptions {
-    std::string data, material, scenario, free = "Py", integrator = "cvode", json, out, plot;
+    std::string data, material, scenario, free = "Py", integrator = "cohortwise", json, out, plot;
     int points = 400;
 };
 
@@ -180,8 +180,8 @@ void add_fit(CLI::App& app) {
     bed->add_option("--material", b->material, "material card: start values and fixed parameters")->required();
     bed->add_option("--scenario", b->scenario, "scenario card whose [medium] section sets the medium");
     bed->add_option("--free", b->free, "parameters to fit, comma-separated: Py, kappa_e, E");
-    bed->add_option("--integrator", b->integrator, "forward-model solver (default cvode; cohortwise gives the same "
-                                                   "curves to 1e-8, many times faster; algebraic: frictionless cards only)")
+    bed->add_option("--integrator", b->integrator, "forward-model solver (default cohortwise; cvode and odeint give the "
+                                                   "same curves to 1e-8, many times slower; algebraic: frictionless cards only)")
         ->check(CLI::IsMember({"cohortwise", "cvode", "odeint", "algebraic"}));
     bed->add_option("--points", b->points, "output points per phase of the forward model")->check(CLI::Range(50, 100000));
     bed->add_option("--json", b->json, "fitted values, 95% confidence intervals and residual (JSON)");
