@@ -47,6 +47,10 @@ if [ -f "$crush/curve.csv.partial" ]; then
 print(f'{math.floor((float(rows[-1][\"relative_density\"]) - 0.01) * 100) / 100:.2f}')" "$crush/curve.csv.partial")
   sed -e "s/^target_pressure = .*/target_density = $stop/" "$scenario" > "$original"
 fi
+# The high-density stage through the medium alone (the card's closure from D0 = 0.64), both laws
+# to D = 1.10 and back: where the original law runs on at low pressure and the capped one stiffens.
+./build/granpress curve --material "$material" --scenario "$scenario" --model both --to-density 1.10 --unload \
+  --out "$work/medium-both-laws.csv" --plot "$figures/medium-both-laws.png" >/dev/null
 for law in thornton-ning-capped thornton-ning; do
   card=$scenario
   [ "$law" = thornton-ning ] && card=$original

@@ -43,6 +43,20 @@ if os.path.exists(f"{crush}/stderr.txt"):
           f"between larger ones can be pressed through. The original law's comparison run is therefore loaded "
           f"to D = {target} and unloaded.")
 print("\n## 2. Pressure against density, and the stages\n")
+print("### The high-density stage (effective medium, both laws, to D = 1.10 and back)\n")
+print(f"![both laws]({figures}/medium-both-laws.png)\n")
+both = list(csv.DictReader(open(f"{work}/medium-both-laws.csv")))
+for law in laws:
+    load_rows = [r for r in both if r["model"] == law and r["phase"] == "load"]
+    cells = []
+    for target in (0.80, 0.90, 1.00, 1.10):
+        hit = next((r for r in load_rows if float(r["relative_density"]) >= target - 1e-9), None)
+        if hit:
+            cells.append(f"{float(hit['upper_punch_pressure_Pa']) / 1e6:.1f} MPa at D = {target:.2f}")
+    print(f"- {law}: " + ", ".join(cells))
+print("\nThe original law's plastic contacts never stiffen, so the bed is pressed past D = 1 (solid) at a few tens "
+      "of MPa; with the cap δe the contacts turn elastic and the pressure rises steeply from D ≈ 0.8. (From the "
+      "card's closure; the affine model counts overlap volume twice above D = 1.)\n")
 for law in laws:
     print(f"### {law}\n")
     print(f"![pressure, medium from the DEM fill]({figures}/pressure-{law}.png)\n")
