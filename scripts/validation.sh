@@ -69,9 +69,9 @@ done
 # Calibration transfer (issue 5): the closures measured on this MCC bed (compare --calibrate, from
 # the fill and from D = 0.64), used for a different card (softer: E 6 GPa, Py 80 MPa) and a different
 # size distribution (MCC sieved 300-500 um), against each one's own DEM run and its own closures.
-# (The starch card on die-small stops at 18 MPa with a granule crushed past its radius, in a bed 0.9
-# of its largest diameters tall; the MCC card with E 5 GPa and Py 60 MPa also stops with an overlap
-# beyond the radius while loading. Hence the softer card here is E 6 GPa, Py 80 MPa.)
+# (On die-small, the starch card stops at 18 MPa with a granule crushed past its radius, in a bed 0.9
+# of its largest diameters tall, and the MCC card with E 5 GPa and Py 60 MPa the same way (64 N on a
+# granule of 107.5 um radius, bed 1.26 diameters tall). Hence the softer card here: E 6 GPa, Py 80 MPa.)
 calibration=$work/calibration
 if [ "$transfer" = 1 ]; then
   ./build/granpress compare --material "$material" --scenario "$scenario" --dem-run "$work/dem-thornton-ning-capped" \
