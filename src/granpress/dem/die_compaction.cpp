@@ -216,12 +216,18 @@ private:
         p_.solid_height = sim().particles().solid_volume() / area();
     }
 
+    // The share of the loading time: the punch moves at constant speed, so time goes with the punch
+    // travel, 1 − D0/D. To a pressure target the final density is unknown; travel to D = 1 stands in
+    // for it (the pressure share takes over when the target is low): the pressure alone grows
+    // exponentially in the travel, and its ETA was hours early in a run of twenty minutes.
     double loading_progress(const BedState& b) const {
         const Protocol& protocol = in_.protocol;
         const double d0 = p_.result.initial.relative_density;
-        return protocol.target_pressure
-                   ? std::clamp(b.upper_punch_pressure / *protocol.target_pressure, 0.0, 1.0)
-                   : std::clamp((b.relative_density - d0) / (protocol.target_density.value_or(0.0) - d0), 0.0, 1.0);
+        const auto travel_to = [&](double d) { return (1.0 - d0 / b.relative_density) / (1.0 - d0 / d); };
+        const double share = protocol.target_pressure
+                                 ? std::max(b.upper_punch_pressure / *protocol.target_pressure, std::min(travel_to(1.0), 0.99))
+                                 : travel_to(protocol.target_density.value_or(1.0));
+        return std::clamp(share, 0.0, 1.0);
     }
 
     void load() {
