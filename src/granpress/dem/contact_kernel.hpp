@@ -1,7 +1,8 @@
 #pragma once
 // One contact of the DEM engine, sphere–sphere or sphere–wall: the shared laws of contact/
 // (DESIGN 1.2–1.4) called in a fixed order (normal, damping, tangential, rolling), plus the
-// per-contact quantities the engine needs (stability bound, elastic energy). No I/O, no allocation.
+// per-contact quantities the engine needs (stability bound; the elastic energy on demand, from what
+// a step keeps). No I/O, no allocation.
 #include <algorithm>
 #include <cmath>
 
@@ -33,7 +34,6 @@ struct ContactOutcome {
     Vec3 tangential_force;          // on the first body
     Vec3 rolling_torque;            // on the first body (the second gets −M)
     double bound_stiffness = 0.0;   // kn,el + 3.5 kt for the Gershgorin bound (DESIGN 1.7)
-    double elastic_energy = 0.0;    // recoverable energy stored in the normal and tangential springs
     contact::Regime regime = contact::Regime::separated;
     bool sliding = false;
     ContactHistory history;
@@ -89,7 +89,6 @@ inline ContactOutcome evaluate_contact(const contact::ContactLaw& law, const Con
         out.history.rolling = r.history;
     }
     out.bound_stiffness = kn_elastic + sphere_rotation_factor * t.history.stiffness;
-    out.elastic_energy = contact_elastic_energy(law.normal, s.force, k.overlap, out.history);
     return out;
 }
 
