@@ -23,43 +23,55 @@ work=out/validation/$name
 figures=docs/validation/$name
 report=docs/validation-$name.md
 mkdir -p "$work" "$figures"
+# A DEM run into DIR, skipped when DIR/summary.json exists. Where a granule is crushed past its
+# radius (exit 3, "the granule is crushed"), the run is kept in DIR-to-crush/ (curve.csv.partial,
+# stderr.txt) and made again to 0.01 below the density it stopped at, rounded down, and unloaded.
+# The scenario the run in DIR used is left in DIR.scenario.toml, for its comparison.
+#   dem_run DIR MATERIAL SCENARIO [granpress dem flags]
+dem_run() {
+  local dir=$1 card=$2 protocol=$3
+  shift 3
+  local crush=$dir-to-crush used=$dir.scenario.toml
+  if [ ! -f "$dir/summary.json" ] && [ ! -f "$crush/stderr.txt" ]; then
+    rm -rf "$crush"
+    mkdir -p "$crush"
+    if ./build/granpress dem --material "$card" --scenario "$protocol" "$@" --out-dir "$crush" \
+         2> >(tee "$crush/stderr.txt" >&2); then
+      rm -rf "$dir"
+      mv "$crush" "$dir"
+    elif ! grep -q "the granule is crushed" "$crush/stderr.txt"; then
+      echo "validation: the DEM run for $dir failed (see $crush/stderr.txt)" >&2
+      exit 1
+    fi
+  fi
+  if [ -f "$crush/curve.csv.partial" ]; then
+    local stop
+    stop=$(python3 -c "import csv,math,sys; rows=list(csv.DictReader(open(sys.argv[1]))); \
+print(f'{math.floor((float(rows[-1][\"relative_density\"]) - 0.01) * 100) / 100:.2f}')" "$crush/curve.csv.partial")
+    sed -e "s/^target_pressure = .*/target_density = $stop/" -e "s/^target_density = .*/target_density = $stop/" \
+      "$protocol" > "$used"
+    [ -f "$dir/summary.json" ] || ./build/granpress dem --material "$card" --scenario "$used" "$@" --out-dir "$dir"
+  else
+    cp "$protocol" "$used"
+  fi
+}
 # The original law never reaches the target pressure (the bed would pass D = 2 first): it is
 # loaded towards D = 1.10 instead, past what a real compact allows, which is the seed paper's point.
-# In DEM some granule is crushed past its radius long before that, and the run stops there (exit 3):
-# that run is kept in dem-thornton-ning-to-crush/ (curve.csv.partial, stderr.txt), and the law's
-# comparison run is loaded to 0.01 below the density it stopped at, rounded down, and unloaded.
+# In DEM a granule is crushed past its radius long before that (dem_run then loads to just below).
 original="$work/scenario-original-law.toml"
 sed -e 's/^target_pressure = .*/target_density = 1.10/' "$scenario" > "$original"
-crush=$work/dem-thornton-ning-to-crush
-if [ ! -f "$work/dem-thornton-ning/summary.json" ] && [ ! -f "$crush/stderr.txt" ]; then
-  rm -rf "$crush"
-  mkdir -p "$crush"
-  if ./build/granpress dem --material "$material" --scenario "$original" --model thornton-ning --out-dir "$crush" \
-       2> >(tee "$crush/stderr.txt" >&2); then
-    mv "$crush" "$work/dem-thornton-ning"  # it reached D = 1.10: that is the comparison run
-  elif ! grep -q "the granule is crushed" "$crush/stderr.txt"; then
-    echo "validation: the original-law DEM run failed for another reason (see $crush/stderr.txt)" >&2
-    exit 1
-  fi
-fi
-if [ -f "$crush/curve.csv.partial" ]; then
-  stop=$(python3 -c "import csv,math,sys; rows=list(csv.DictReader(open(sys.argv[1]))); \
-print(f'{math.floor((float(rows[-1][\"relative_density\"]) - 0.01) * 100) / 100:.2f}')" "$crush/curve.csv.partial")
-  sed -e "s/^target_pressure = .*/target_density = $stop/" "$scenario" > "$original"
-fi
 # The high-density stage through the medium alone (the card's closure from D0 = 0.64), both laws
 # to D = 1.10 and back: where the original law runs on at low pressure and the capped one stiffens.
 ./build/granpress curve --material "$material" --scenario "$scenario" --model both --to-density 1.10 --unload \
   --out "$work/medium-both-laws.csv" --plot "$figures/medium-both-laws.png" >/dev/null
 for law in thornton-ning-capped thornton-ning; do
-  card=$scenario
-  [ "$law" = thornton-ning ] && card=$original
-  if [ ! -f "$work/dem-$law/summary.json" ]; then
-    ./build/granpress dem --material "$material" --scenario "$card" --model "$law" --out-dir "$work/dem-$law"
-  fi
-  ./build/granpress compare --material "$material" --scenario "$card" --dem-run "$work/dem-$law" \
+  protocol=$scenario
+  [ "$law" = thornton-ning ] && protocol=$original
+  dem_run "$work/dem-$law" "$material" "$protocol" --model "$law"
+  used=$work/dem-$law.scenario.toml
+  ./build/granpress compare --material "$material" --scenario "$used" --dem-run "$work/dem-$law" \
     --out-dir "$work/compare-$law"
-  ./build/granpress compare --material "$material" --scenario "$card" --dem-run "$work/dem-$law" \
+  ./build/granpress compare --material "$material" --scenario "$used" --dem-run "$work/dem-$law" \
     --start-density 0.64 --out-dir "$work/compare-$law-from-0.64"
   for f in pressure coordination; do
     cp "$work/compare-$law/$f.png" "$figures/$f-$law.png"
@@ -74,9 +86,10 @@ done
 # granule of 107.5 um radius, bed 1.26 diameters tall). Hence the softer card here: E 6 GPa, Py 80 MPa.)
 calibration=$work/calibration
 if [ "$transfer" = 1 ]; then
-  ./build/granpress compare --material "$material" --scenario "$scenario" --dem-run "$work/dem-thornton-ning-capped" \
+  capped=$work/dem-thornton-ning-capped
+  ./build/granpress compare --material "$material" --scenario "$capped.scenario.toml" --dem-run "$capped" \
     --calibrate --out-dir "$calibration" >/dev/null
-  ./build/granpress compare --material "$material" --scenario "$scenario" --dem-run "$work/dem-thornton-ning-capped" \
+  ./build/granpress compare --material "$material" --scenario "$capped.scenario.toml" --dem-run "$capped" \
     --calibrate --start-density 0.64 --out-dir "$calibration-from-0.64" >/dev/null
   narrow=$work/mcc-granules-300-500um.toml
   sed -e 's/^min_diameter = .*/min_diameter = "300 um"/' -e 's/^max_diameter = .*/max_diameter = "500 um"/' \
@@ -91,10 +104,10 @@ if [ "$transfer" = 1 ]; then
   for case in soft narrow; do
     card=$soft
     [ "$case" = narrow ] && card=$narrow
-    if [ ! -f "$work/dem-$case/summary.json" ]; then
-      ./build/granpress dem --material "$card" --scenario "$scenario" --out-dir "$work/dem-$case"
-    fi
-    run_compare() { ./build/granpress compare --material "$card" --scenario "$scenario" --dem-run "$work/dem-$case" "$@"; }
+    dem_run "$work/dem-$case" "$card" "$scenario"
+    run_compare() {
+      ./build/granpress compare --material "$card" --scenario "$work/dem-$case.scenario.toml" --dem-run "$work/dem-$case" "$@"
+    }
     run_compare --out-dir "$work/transfer-$case-own"
     run_compare --start-density 0.64 --out-dir "$work/transfer-$case-own-from-0.64"
     run_compare --closure-file "$calibration/closure.toml" --out-dir "$work/transfer-$case-closure"
