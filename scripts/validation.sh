@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The seed paper's study, reproduced (issue 5): DEM and the effective medium on the same bed, the
 # original Thornton–Ning law against the capped one, load and unload. Writes docs/validation-NAME.md
-# and its figures in docs/validation/NAME/ (NAME: the scenario card's file name).
+# (docs/validation.md for the reference bed) and its figures in docs/validation/NAME/ (NAME: the
+# scenario card's file name).
 #   bash scripts/validation.sh [SCENARIO] [--no-transfer]
 #     SCENARIO: default models/scenarios/die-reference.toml (~5,000 granules: about an hour of DEM per
 #     run on one core). --no-transfer leaves out the calibration transfer (two more DEM runs).
@@ -22,6 +23,7 @@ name=$(basename "$scenario" .toml)
 work=out/validation/$name
 figures=docs/validation/$name
 report=docs/validation-$name.md
+[ "$name" = die-reference ] && report=docs/validation.md  # the seed paper's bed: the report issue 5 asks for
 mkdir -p "$work" "$figures"
 # A DEM run into DIR, skipped when DIR/summary.json exists. Where a granule is crushed past its
 # radius (exit 3, "the granule is crushed"), the run is kept in DIR-to-crush/ (curve.csv.partial,
