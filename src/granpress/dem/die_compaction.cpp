@@ -219,7 +219,7 @@ private:
     // The share of the loading time: the punch moves at constant speed, so time goes with the punch
     // travel, 1 − D0/D. To a pressure target the final density is unknown; travel to D = 1 stands in
     // for it (the pressure share takes over when the target is low): the pressure alone grows
-    // exponentially in the travel, and its ETA was hours early in a run of twenty minutes.
+    // exponentially in the travel, and its ETA read hours in a run of twenty minutes.
     double loading_progress(const BedState& b) const {
         const Protocol& protocol = in_.protocol;
         const double d0 = p_.result.initial.relative_density;
