@@ -13,6 +13,7 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <string>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -148,21 +149,28 @@ void BM_lammps_reference_bed(benchmark::State& state) {
         fmt::arg("E", m.young_modulus), fmt::arg("nu", m.poisson_ratio), fmt::arg("mu", m.sliding_friction),
         fmt::arg("wmu", m.wall_friction), fmt::arg("skin", bed.settings().skin), fmt::arg("rd", die_radius),
         fmt::arg("top", top), fmt::arg("dt", bed.settings().time_step), fmt::arg("steps", steps));
-    double last_seconds = 0.0;
+    double last_seconds = 0.0, process_seconds = 0.0;
     for (auto _ : state) {
         const auto t0 = std::chrono::steady_clock::now();
-        const int rc = std::system(fmt::format("cd {} && OMP_NUM_THREADS=1 {} -in in.bench -log none -screen none",
+        const int rc = std::system(fmt::format("cd {} && OMP_NUM_THREADS=1 {} -in in.bench -log log.bench -screen none",
                                                dir.string(), lmp).c_str());
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        process_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (rc != 0) {
             state.SkipWithError("LAMMPS run failed");
             break;
         }
+        // LAMMPS's own "Loop time of T on 1 procs for N steps": the time stepping alone, as granpress's
+        // figure is (start-up and reading the data file are 0.1-0.3 s of a 2 s run).
+        double seconds = process_seconds;
+        std::ifstream log(dir / "log.bench");
+        for (std::string line; std::getline(log, line);)
+            if (line.rfind("Loop time of ", 0) == 0) seconds = std::stod(line.substr(13));
         state.SetIterationTime(seconds);
         last_seconds = seconds;
     }
     state.counters["particle_steps_per_s"] =
         benchmark::Counter(static_cast<double>(spheres.size() * steps), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["process_seconds"] = process_seconds;
     // Throughput ratio granpress (1 thread) / LAMMPS (1 process), from the last LAMMPS iteration.
     if (last_seconds > 0.0 && granpress_one_thread_rate > 0.0)
         state.counters["granpress_over_lammps"] =
