@@ -162,7 +162,7 @@ TEST_CASE("cohortwise, monotone loading: each cohort's tangential force equals t
     }
 }
 
-TEST_CASE("cohortwise, frictionless: the closed form along load–unload, CVODE on reload", "[medium][cohortwise]") {
+TEST_CASE("cohortwise, frictionless: the closed form and CVODE along load–unload–reload", "[medium][cohortwise]") {
     for (double slope : {0.0, 12.0}) {
         INFO("slope " << slope);
         Material m = test_material(0.0);
@@ -178,12 +178,15 @@ TEST_CASE("cohortwise, frictionless: the closed form along load–unload, CVODE 
         CHECK(closed.matched > 100);
         CHECK(closed.worst < 1e-12);  // the same closed form up to rounding (1e-14 measured)
         CHECK(fast.points.back().punch_work == Approx(oracle.points.back().punch_work).epsilon(1e-9));
-        // Reloading: the closed form keeps every history, the problem forgets those separated by more
-        // than g_hist (DESIGN 1.2): compare with CVODE, which solves the same problem.
+        // Reloading: the closed form forgets, as the problem does, the histories of contacts separated
+        // by more than g_hist at the reload start (DESIGN 1.2).
         request.reload = true;
-        const Agreement a = compare(run_curve(model, request, IntegratorKind::cohortwise),
-                                    run_curve(model, request, IntegratorKind::cvode));
+        const Curve fast_reload = run_curve(model, request, IntegratorKind::cohortwise);
+        const Agreement a = compare(fast_reload, run_curve(model, request, IntegratorKind::cvode));
         CHECK(a.phases == 7u);
         CHECK(a.worst < 1e-9);  // 6e-14 measured: CVODE integrates only the punch work here
+        const Agreement b = compare(fast_reload, run_curve(model, request, IntegratorKind::algebraic));
+        CHECK(b.phases == 7u);
+        CHECK(b.worst < 1e-12);
     }
 }

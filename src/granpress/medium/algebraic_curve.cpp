@@ -67,7 +67,12 @@ struct Evaluator {
     Evaluator(const MediumModel& m, const DieColumn& d) : model(m), die(d) {}
     const MediumModel& model;
     const DieColumn& die;
-    // Unloading evaluations all share the histories at the peak: computed once per min_stretch.
+    // Reloading from this stretch (NaN: not reloading): a contact whose surfaces came apart there by
+    // more than g_hist, its centres beyond first touch, has forgotten its history (DESIGN 1.2), the
+    // rule of CompactionProblem::begin_phase, so the reloading curve is the same problem's.
+    double reload_from = std::numeric_limits<double>::quiet_NaN();
+    // Unloading (and reloading) evaluations all share the histories at the peak: computed once per
+    // min_stretch.
     mutable double history_stretch = std::numeric_limits<double>::quiet_NaN();
     mutable std::vector<contact::NormalHistory> histories;
     BedStress bed(double stretch, double min_stretch) const {
@@ -76,7 +81,12 @@ struct Evaluator {
             histories.resize(model.cohorts.size());
             for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
                 const Cohort& c = model.cohorts[k];
-                histories[k] = evaluate_cohort(model.pairs[static_cast<std::size_t>(c.pair)], c, {}, min_stretch).normal.history;
+                const PairType& pair = model.pairs[static_cast<std::size_t>(c.pair)];
+                histories[k] = evaluate_cohort(pair, c, {}, min_stretch).normal.history;
+                if (std::isnan(reload_from)) continue;
+                const double overlap = evaluate_cohort(pair, c, histories[k], reload_from).overlap;
+                if (overlap < 0.0 && contact::history_expired(pair.law.normal, histories[k], overlap, pair.law.history_gap))
+                    histories[k] = contact::NormalHistory{};
             }
             history_stretch = min_stretch;
         }
@@ -108,10 +118,9 @@ void sample(const Evaluator& e, Curve& curve, Phase phase, double from, double t
     }
 }
 
-}  // namespace
-
-double loading_end_stretch(const MediumModel& model, const CurveRequest& request, const DieColumn& die,
-                           double start_stretch, double min_stretch) {
+// loading_end_stretch with the bed of `e` (its histories: those of a reloading bed too).
+double loading_end(const Evaluator& e, const CurveRequest& request, double start_stretch, double min_stretch) {
+    const MediumModel& model = e.model;
     const double floor = model.settings.initial_density / max_modelled_density;
     if (request.target_density) {
         if (*request.target_density > max_modelled_density)
@@ -122,7 +131,6 @@ double loading_end_stretch(const MediumModel& model, const CurveRequest& request
                                          *request.target_density, model.settings.initial_density));
         return model.settings.initial_density / *request.target_density;
     }
-    const Evaluator e(model, die);
     const double target = *request.target_pressure;
     auto f = [&](double l) { return e.upper(l, std::min(min_stretch, l), true) - target; };
     const double f_floor = f(floor);
@@ -131,6 +139,13 @@ double loading_end_stretch(const MediumModel& model, const CurveRequest& request
                                      "D = {:g}, the highest density it represents",
                                      target * 1e-6, (f_floor + target) * 1e-6, max_modelled_density));
     return bracketed_root(f, floor, start_stretch, f_floor, f(start_stretch));
+}
+
+}  // namespace
+
+double loading_end_stretch(const MediumModel& model, const CurveRequest& request, const DieColumn& die,
+                           double start_stretch, double min_stretch) {
+    return loading_end(Evaluator(model, die), request, start_stretch, min_stretch);
 }
 
 double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold) {
@@ -162,9 +177,10 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
     sample(e, curve, Phase::unload, peak, end, peak, request.points);
     curve.unload_end_stretch = end;
     if (!request.reload) return curve;
-    CurveRequest again = request;
-    const double reload_end = loading_end_stretch(model, again, request.die, end, peak);
-    sample(e, curve, Phase::reload, end, reload_end, peak, request.points);
+    Evaluator reloading(model, request.die);
+    reloading.reload_from = end;
+    const double reload_end = loading_end(reloading, request, end, peak);
+    sample(reloading, curve, Phase::reload, end, reload_end, peak, request.points);
     return curve;
 }
 
