@@ -70,3 +70,11 @@ TEST_CASE("curve interpolation and elastic recovery", "[analysis]") {
     CHECK_FALSE(pressure_at_density(d, p, 0.9));
     CHECK(elastic_recovery(0.6, 0.63) == Approx(0.05));
 }
+
+TEST_CASE("density at a pressure on a branch that is not monotone: the first crossing", "[analysis]") {
+    // Rearrangement drops the pressure of a DEM branch: 5 MPa is crossed first between 0.55 and 0.60.
+    const std::vector<double> d{0.50, 0.55, 0.60, 0.65, 0.70}, p{0.0, 2e6, 8e6, 3e6, 20e6};
+    CHECK(*density_at_first_pressure(p, d, 5e6) == Approx(0.575));
+    CHECK(*density_at_first_pressure(p, d, 14e6) == Approx(0.65 + 0.05 * 11.0 / 17.0));
+    CHECK_FALSE(density_at_first_pressure(p, d, 25e6));
+}

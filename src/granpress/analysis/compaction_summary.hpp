@@ -50,4 +50,15 @@ inline std::optional<double> density_at_pressure(const std::vector<double>& pres
     return interpolate_monotone(pressure, density, at);
 }
 
+// The density where the pressure of a loading branch first reaches `at`, linear between samples;
+// nullopt if it never does. A DEM branch is not monotone in pressure (rearrangement drops it), so
+// this is the first crossing, not a search on a monotone branch.
+inline std::optional<double> density_at_first_pressure(const std::vector<double>& pressure,
+                                                       const std::vector<double>& density, double at) {
+    for (std::size_t i = 1; i < pressure.size() && i < density.size(); ++i)
+        if (pressure[i - 1] < at && pressure[i] >= at)
+            return density[i - 1] + (density[i] - density[i - 1]) * (at - pressure[i - 1]) / (pressure[i] - pressure[i - 1]);
+    return std::nullopt;
+}
+
 }  // namespace granpress::analysis

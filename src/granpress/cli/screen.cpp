@@ -67,14 +67,8 @@ DemCheck dem_check_row(const Formulation& f, const io::ScreenCard& grid) {
         const auto start = std::chrono::steady_clock::now();
         const dem::DieRunResult r = dem::run_die_compaction(in, obs);
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        // Pressure is not monotone along a DEM loading branch (rearrangement): the first crossing.
-        for (double target : grid.target_pressures) {
-            std::optional<double> d;
-            for (std::size_t i = 1; i < pressure.size() && !d; ++i)
-                if (pressure[i - 1] < target && pressure[i] >= target)
-                    d = density[i - 1] + (density[i] - density[i - 1]) * (target - pressure[i - 1]) / (pressure[i] - pressure[i - 1]);
-            out.density_at_pressure.push_back(d);
-        }
+        for (double target : grid.target_pressures)
+            out.density_at_pressure.push_back(analysis::density_at_first_pressure(pressure, density, target));
         for (double target : grid.target_densities) out.pressure_at_density.push_back(analysis::pressure_at_density(density, pressure, target));
         if (r.unloaded) out.elastic_recovery = r.elastic_recovery;
         out.status = "ok";
