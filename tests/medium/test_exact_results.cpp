@@ -98,3 +98,23 @@ TEST_CASE("closed-form breakpoint stretch reaches the requested overlap", "[medi
     }
     CHECK(std::isnan(stretch_at_overlap(two_r, r, 0.0, 0.0)));  // lateral pairs never close
 }
+
+TEST_CASE("a near-lateral cohort's overlap keeps its digits (no cancellation in δ = 2R − r s)", "[medium]") {
+    const MediumModel model = build_medium_model(test_material(), test_settings(NormalModel::thornton_ning_capped));
+    const PairType& pair = model.pairs.front();
+    for (double c : {1e-3, 1e-2, 0.3}) {
+        Cohort cohort;
+        cohort.orientation_cosine = c;
+        cohort.initial_distance = pair.contact_distance;  // touching at D0
+        for (double stretch : {0.999, 0.9, 0.7}) {
+            // The reference in long double, through the identity 1 − s = (1 − λ²)c²/(1 + s) (r = 2R here):
+            // the plain difference would cancel ~9 of long double's 19 digits at c = 1e-3.
+            const long double l = stretch, cl = c, r = cohort.initial_distance;
+            const long double s = std::sqrt(1.0L - (1.0L - l * l) * cl * cl);
+            const double exact = static_cast<double>(r * (1.0L - l * l) * cl * cl / (1.0L + s));
+            const double overlap = evaluate_cohort(pair, cohort, {}, stretch).overlap;
+            INFO("c = " << c << ", λ = " << stretch << ", relative error " << (overlap - exact) / exact);
+            CHECK(std::abs(overlap - exact) <= 2e-15 * exact);
+        }
+    }
+}
