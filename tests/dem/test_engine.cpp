@@ -78,6 +78,23 @@ bool same_bits(const std::vector<CurveRow>& a, const std::vector<CurveRow>& b) {
     return true;
 }
 
+// `run()` on `threads` OpenMP threads (the count restored after), checking that a team really has
+// that many, so that the threaded paths are the ones compared.
+template <class Run> auto on_threads(int threads, Run&& run) {
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    int team = 0;
+#pragma omp parallel
+    {
+#pragma omp single
+        team = omp_get_num_threads();
+    }
+    CHECK(team == threads);
+    auto result = run();
+    omp_set_num_threads(saved);
+    return result;
+}
+
 }  // namespace
 
 TEST_CASE("free collisions conserve linear and angular momentum to round-off", "[dem][engine]") {
@@ -210,20 +227,12 @@ TEST_CASE("one and two threads give the same bed, bit for bit", "[dem][engine][t
         for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
         walls.upper_z = top;
         walls.upper_velocity = -0.05;
-        const int saved = omp_get_max_threads();
-        omp_set_num_threads(threads);
-        int team = 0;
-#pragma omp parallel
-        {
-#pragma omp single
-            team = omp_get_num_threads();
-        }
-        CHECK(team == threads);  // the threaded paths really run on this many threads
-        Simulation sim(m, es, walls, p);
-        for (int s = 0; s < 3000; ++s) sim.step();
-        omp_set_num_threads(saved);
-        CHECK(sim.rebuild_count() > 1);  // the threaded neighbour search ran too
-        return sim.particles();
+        return on_threads(threads, [&] {
+            Simulation sim(m, es, walls, p);
+            for (int s = 0; s < 3000; ++s) sim.step();
+            CHECK(sim.rebuild_count() > 1);  // the threaded neighbour search ran too
+            return sim.particles();
+        });
     };
     auto same_bed = [](const Particles& a, const Particles& b) {
         bool same = a.size() == b.size();
@@ -246,20 +255,7 @@ TEST_CASE("a die run on threads: 2 threads twice give the same bits, and 1 threa
     DieRunInput in = small_run();
     in.protocol.target_pressure = 5e6;  // short: barriers on a loaded 2-core machine are slow
     in.settings.parallel_threshold = 0;
-    auto run_on = [&](int threads) {
-        const int saved = omp_get_max_threads();
-        omp_set_num_threads(threads);
-        int team = 0;
-#pragma omp parallel
-        {
-#pragma omp single
-            team = omp_get_num_threads();
-        }
-        auto rows = run_curve(in);
-        omp_set_num_threads(saved);
-        CHECK(team == threads);  // the threaded paths really ran with this many threads
-        return rows;
-    };
+    auto run_on = [&](int threads) { return on_threads(threads, [&] { return run_curve(in); }); };
     const auto two = run_on(2), again = run_on(2), one = run_on(1);
     REQUIRE(two.size() > 20);
     CHECK(same_bits(two, again));

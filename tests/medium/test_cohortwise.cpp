@@ -10,6 +10,7 @@
 #include "granpress/medium/curve.hpp"
 #include "granpress/medium/friction_quadrature.hpp"
 #include "medium_test_material.hpp"
+#include "monotone_friction_check.hpp"
 
 using namespace granpress;
 using namespace granpress::medium;
@@ -135,30 +136,14 @@ TEST_CASE("cohortwise, monotone loading: each cohort's tangential force equals t
           "[medium][cohortwise]") {
     for (double mu : {0.5, 3.0}) {
         INFO("mu " << mu);
-        MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
-        s.orientation_nodes = 16;
-        s.gap_nodes = 4;
-        const MediumModel model = build_medium_model(test_material(mu), s);
-        CurveRequest request;
-        request.target_density = 0.95;  // the phase ends at its limit, not at a stop event
-        request.unload = false;
-        request.points = 10;
-        const Curve c = run_curve(model, request, IntegratorKind::cohortwise);
+        const MediumModel model = monotone_friction_model(mu);
+        const Curve c = run_curve(model, monotone_loading_request(), IntegratorKind::cohortwise);
         REQUIRE(c.peak_tangential_force.size() == model.cohorts.size());
-        double worst = 0.0, largest = 0.0;
-        int sliding = 0, sticking = 0;
-        for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
-            const PairType& pair = model.pairs[0];
-            const double exact = monotone_loading_tangential_force(pair, model.cohorts[k], c.peak_stretch);
-            const double limit = mu * evaluate_cohort(pair, model.cohorts[k], {}, c.peak_stretch).normal.force;
-            worst = std::max(worst, std::abs(c.peak_tangential_force[k] - exact));
-            largest = std::max(largest, limit);
-            if (limit > 0.0) (std::abs(exact - limit) < 1e-9 * limit ? sliding : sticking) += 1;
-        }
-        CHECK(sliding > 0);
-        CHECK(sticking > 0);
+        const QuadratureAgreement q = against_monotone_quadrature(model, c, mu);
+        CHECK(q.sliding > 0);
+        CHECK(q.sticking > 0);
         // Both are exact up to the oracle's bisection (1e-15 measured); the integrators pass at 1e-6.
-        CHECK(worst < 1e-12 * largest);
+        CHECK(q.worst < 1e-12 * q.largest);
     }
 }
 

@@ -13,6 +13,7 @@
 #include "granpress/medium/friction_quadrature.hpp"
 #include "granpress/medium/kinematics.hpp"
 #include "medium_test_material.hpp"
+#include "monotone_friction_check.hpp"
 
 using namespace granpress;
 using namespace granpress::medium;
@@ -129,32 +130,15 @@ TEST_CASE("friction: CVODE and Odeint agree along a load–unload curve", "[medi
 TEST_CASE("friction, monotone loading: each cohort's tangential force equals the 1-D quadrature in λ",
           "[medium][integrators]") {
     for (double mu : {0.5, 3.0}) {
-        const Material m = test_material(mu);
-        MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
-        s.orientation_nodes = 16;
-        s.gap_nodes = 4;
-        const MediumModel model = build_medium_model(m, s);
-        CurveRequest request;
-        request.target_density = 0.95;
-        request.unload = false;
-        request.points = 10;
+        const MediumModel model = monotone_friction_model(mu);
         for (IntegratorKind kind : {IntegratorKind::cvode, IntegratorKind::odeint}) {
             INFO(integrator_name(kind) << ", mu " << mu);
-            const Curve c = run_curve(model, request, kind);
+            const Curve c = run_curve(model, monotone_loading_request(), kind);
             REQUIRE(c.peak_tangential_force.size() == model.cohorts.size());
-            double worst = 0.0, largest = 0.0;
-            int sliding = 0, sticking = 0;
-            for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
-                const PairType& pair = model.pairs[0];
-                const double exact = monotone_loading_tangential_force(pair, model.cohorts[k], c.peak_stretch);
-                const double limit = mu * evaluate_cohort(pair, model.cohorts[k], {}, c.peak_stretch).normal.force;
-                worst = std::max(worst, std::abs(c.peak_tangential_force[k] - exact));
-                largest = std::max(largest, limit);
-                if (limit > 0.0) (std::abs(exact - limit) < 1e-9 * limit ? sliding : sticking) += 1;
-            }
-            CHECK(sliding > 0);
-            CHECK(sticking > 0);  // both kinds of cohort are tested
-            CHECK(worst < 1e-6 * largest);
+            const QuadratureAgreement q = against_monotone_quadrature(model, c, mu);
+            CHECK(q.sliding > 0);
+            CHECK(q.sticking > 0);  // both kinds of cohort are tested
+            CHECK(q.worst < 1e-6 * q.largest);
         }
     }
 }

@@ -50,7 +50,7 @@ std::vector<NonAffinityBin> non_affinity(const std::vector<ContactSample>& conta
         ++b.contacts;
         b.mean_overlap += c.overlap;
         // Affine image of the initial line of centres (DESIGN 1.6).
-        b.mean_affine_overlap += c.contact_distance - c.initial_distance * medium::stretch_factor(stretch, c.initial_cos);
+        b.mean_affine_overlap += medium::affine_overlap(c.contact_distance, c.initial_distance, stretch, c.initial_cos);
     }
     for (auto& b : out)
         if (b.contacts) {

@@ -234,17 +234,20 @@ void Simulation::sum_wall_forces() {
     }
 }
 
-void Simulation::compute_forces() {
+long Simulation::force_pass(bool kick) {
     long evaluations = 0, unstable = static_cast<long>(s_.particles.size());
 #pragma omp parallel if (threaded())
     {
         evaluate_pairs(evaluations);
 #pragma omp barrier
-        sum_particle_forces(false, evaluations, unstable);
+        sum_particle_forces(kick, evaluations, unstable);
     }
     s_.contact_evaluations += evaluations;
     sum_wall_forces();
+    return unstable;
 }
+
+void Simulation::compute_forces() { force_pass(false); }
 
 double Simulation::pair_overlap(std::size_t k) const {
     const std::uint32_t i = s_.pairs.first[k], j = s_.pairs.second[k];
@@ -308,15 +311,7 @@ void Simulation::step() {
     const double trigger = 0.5 * s_.settings.skin;
     if (drift2 > trigger * trigger || (s_.settings.rebuild_every > 0 && s_.steps % s_.settings.rebuild_every == 0))
         rebuild_neighbours();
-    long evaluations = 0, unstable = n;
-#pragma omp parallel if (threaded())
-    {
-        evaluate_pairs(evaluations);
-#pragma omp barrier
-        sum_particle_forces(true, evaluations, unstable);
-    }
-    s_.contact_evaluations += evaluations;
-    sum_wall_forces();
+    const long unstable = force_pass(true);
     s_.punch_work += 0.5 * (upper_force_before + wall_force(Wall::upper_punch)) * (-punch_step);
     if (unstable < n) throw_unstable(static_cast<std::size_t>(unstable));
 }

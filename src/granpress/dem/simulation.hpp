@@ -65,6 +65,10 @@ private:
     void evaluate_pairs(long& evaluations);
     void sum_particle_forces(bool kick, long& evaluations, long& unstable);
     void sum_wall_forces();
+    // The forces of the current positions (pairs, then each particle's sum and walls) and, with
+    // `kick`, the second half kick; returns the lowest particle violating the stability bound
+    // (the particle count if none).
+    long force_pass(bool kick);
     [[noreturn]] void throw_unstable(std::size_t particle) const;
 
     Material material_;

@@ -31,9 +31,7 @@ inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, c
     const double s = stretch_factor(stretch, c);
     const double r = cohort.initial_distance;
     p.branch_length = r * s;
-    // δ = (Ra + Rb) − r s without cancellation, as cohort_overlap (stick_integral.hpp): near-lateral
-    // pairs (c ≈ 1e-3) overlap by ~1e-7 of their size, where the plain difference keeps half the digits.
-    p.overlap = r * (1.0 - stretch) * (1.0 + stretch) * (c * c) / (1.0 + s) - (r - pair.contact_distance);
+    p.overlap = affine_overlap(pair.contact_distance, r, stretch, c, s);
     p.cos_theta = current_cosine(stretch, c, s);
     p.sin_theta = current_sine(c, s);
     p.overlap_rate = -r * stretch_factor_rate(stretch, c, s);

@@ -316,8 +316,12 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
                 throw InputError("reloading cannot reach the target pressure again below the highest modelled density");
         }
     }
-    if (paths) paths->add_stats(curve.stats);
-    else integrator->add_stats(curve.stats), cohort_integrator->add_stats(curve.stats);
+    if (paths) {
+        paths->add_stats(curve.stats);
+    } else {
+        integrator->add_stats(curve.stats);
+        cohort_integrator->add_stats(curve.stats);
+    }
     if (decoupled) curve.stats.name += " (cohort by cohort)";
     return curve;
 }

@@ -26,10 +26,18 @@ inline double current_sine(double orientation_cosine, double s) {
     return std::sqrt(std::max(0.0, 1.0 - orientation_cosine * orientation_cosine)) / s;
 }
 
-// Overlap of a pair whose radii sum to `contact_distance` (2R monodisperse).
+// Overlap of a pair whose radii sum to `contact_distance` (2R monodisperse), δ = (Ra + Rb) − r s,
+// written without cancellation through 1 − s = (1 − λ²)c²/(1 + s): a near-lateral pair (c ≈ 1e-3)
+// overlaps by ~1e-7 of its size, where the plain difference keeps half the digits. `s` = s(λ, c).
+inline double affine_overlap(double contact_distance, double initial_distance, double stretch,
+                             double orientation_cosine, double s) {
+    return initial_distance * (1.0 - stretch) * (1.0 + stretch) * (orientation_cosine * orientation_cosine) / (1.0 + s) -
+           (initial_distance - contact_distance);
+}
 inline double affine_overlap(double contact_distance, double initial_distance, double stretch,
                              double orientation_cosine) {
-    return contact_distance - initial_distance * stretch_factor(stretch, orientation_cosine);
+    return affine_overlap(contact_distance, initial_distance, stretch, orientation_cosine,
+                          stretch_factor(stretch, orientation_cosine));
 }
 
 // The stretch at which a pair reaches overlap δ*: λ² = 1 − [1 − ((2R − δ*)/r)²]/c² (DESIGN 1.6).

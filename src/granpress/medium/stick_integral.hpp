@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "granpress/contact/normal.hpp"
+#include "granpress/medium/kinematics.hpp"
 
 namespace granpress::medium {
 
@@ -30,13 +31,10 @@ inline CohortGeometry cohort_geometry(double contact_distance, double initial_di
             std::sqrt(std::max(0.0, 1.0 - cosine * cosine))};
 }
 
-// The overlap δ = (Ra + Rb) − r s written without cancellation, δ = r (1 − λ²)c²/(1 + s) − (r − Ra − Rb):
-// a near-lateral pair overlaps by ~1e-7 of its size, where the difference keeps half the digits — and
-// the stick increment over a scan interval is a difference of such overlaps.
+// The overlap without cancellation (affine_overlap): the stick increment over a scan interval is a
+// difference of such overlaps.
 inline double cohort_overlap(const CohortGeometry& g, double stretch) {
-    const double c2 = g.cosine * g.cosine;
-    const double s = std::sqrt(1.0 - (1.0 - stretch * stretch) * c2);
-    return g.initial_distance * (1.0 - stretch) * (1.0 + stretch) * c2 / (1.0 + s) - g.initial_gap;
+    return affine_overlap(g.contact_distance, g.initial_distance, stretch, g.cosine);
 }
 
 // u(λb) − u(λa) with s = s(λ, c) at both ends, written without cancellation:
