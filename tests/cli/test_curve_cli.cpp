@@ -99,19 +99,19 @@ TEST_CASE("curve --model hertz, frictionless, linear closure slope 0 equals the 
     CHECK(summary["inputs"]["model"] == "hertz");
 }
 
-TEST_CASE("curve on the MCC card and the reference scenario: load to 200 MPa and unload", "[cli][medium]") {
+TEST_CASE("curve on the MCC card and the small scenario: load to the card's target pressure and unload", "[cli][medium]") {
     const fs::path csv = scratch() / "mcc.csv", json = scratch() / "mcc.json";
     REQUIRE(run("curve --material models/materials/mcc-granules.toml --scenario models/scenarios/die-small.toml "
                 "--coordination-slope 0 --out " + csv.string() + " --json " + json.string()) == 0);
     std::ifstream in(json);
     const auto summary = nlohmann::json::parse(in);
-    CHECK(summary["peak_pressure_Pa"].get<double>() == Approx(200e6).epsilon(1e-6));
+    const auto scenario = granpress::io::load_scenario_card("models/scenarios/die-small.toml");
+    CHECK(summary["peak_pressure_Pa"].get<double>() == Approx(*scenario.protocol.target_pressure).epsilon(1e-6));
     CHECK(summary["elastic_recovery"].get<double>() > 0.0);
     CHECK(summary["solver"]["name"] == "cohortwise");  // the default solver
     CHECK(summary["inputs"]["integrator"] == "cohortwise");
     // The die is echoed as the scenario card gives it.
-    const double die = granpress::io::load_scenario_card("models/scenarios/die-small.toml").die.diameter;
-    CHECK(summary["inputs"]["die"]["diameter_m"].get<double>() == Approx(die).epsilon(1e-15));
+    CHECK(summary["inputs"]["die"]["diameter_m"].get<double>() == Approx(scenario.die.diameter).epsilon(1e-15));
     const auto data = granpress::io::read_csv(csv.string());
     const auto upper = data.numbers("upper_punch_pressure_Pa"), lower = data.numbers("lower_punch_pressure_Pa");
     bool janssen = false;

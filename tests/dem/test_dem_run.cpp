@@ -61,7 +61,7 @@ TEST_CASE("granpress dem runs the small scenario end to end and matches the gold
     const auto pressure = curve.numbers("upper_punch_pressure_Pa");
     const auto json = nlohmann::json::parse(slurp(dir / "summary.json"));
     const double peak = json["peak_pressure_Pa"];
-    CHECK(peak >= 200e6);
+    CHECK(peak >= *granpress::io::load_scenario_card("models/scenarios/die-small.toml").protocol.target_pressure);
     // Unloading ended at the effective medium's threshold (DESIGN 1.6).
     CHECK(pressure.back() < granpress::unloading_end_fraction * peak);
     CHECK(curve.cells.back()[11] == "unloading");

@@ -1,9 +1,11 @@
 #include "granpress/dem/filling.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <functional>
+#include <numeric>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -34,7 +36,8 @@ Particles insert_spheres(const Material& m, double die_radius, long count, doubl
     auto key = [&](long a, long b, long c) { return (a * 73856093L) ^ (b * 19349663L) ^ (c * 83492791L); };
     std::unordered_map<long, std::vector<std::uint32_t>> grid;
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    Particles p;
+    std::vector<Vec3> placed_at;
+    placed_at.reserve(radii.size());
     for (std::size_t k = 0; k < radii.size(); ++k) {
         const double r = radii[k];
         bool placed = false;
@@ -51,22 +54,35 @@ Particles insert_spheres(const Material& m, double die_radius, long count, doubl
                         auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
                         if (it == grid.end()) continue;
                         for (std::uint32_t j : it->second) {
-                            const double reach = r + p.radius[j];
-                            if (norm2(p.position[j] - x) < reach * reach) {
+                            const double reach = r + radii[j];
+                            if (norm2(placed_at[j] - x) < reach * reach) {
                                 free = false;
                                 break;
                             }
                         }
                     }
             if (!free) continue;
-            grid[key(cx, cy, cz)].push_back(static_cast<std::uint32_t>(p.size()));
-            p.add(x, r, density);
+            grid[key(cx, cy, cz)].push_back(static_cast<std::uint32_t>(placed_at.size()));
+            placed_at.push_back(x);
             placed = true;
         }
         if (!placed)
             throw NumericalError(fmt::format("filling: no free place for granule {} of {} after 10000 random tries; "
                                              "lower [dem] fill_insertion_fraction", k + 1, count));
     }
+    // Numbered by cell layers (z, then y, then x), not in insertion order: neighbours then have
+    // nearby indices, so the pair loop's gathers stay in cache and a thread's particles (a block of
+    // indices) are mostly its own pairs' particles. Settling keeps the layers roughly in place.
+    auto cell_of = [&](std::size_t k) {
+        const Vec3& x = placed_at[k];
+        return std::array<long, 3>{std::lround(std::floor(x.z / cell)), std::lround(std::floor(x.y / cell)),
+                                   std::lround(std::floor(x.x / cell))};
+    };
+    std::vector<std::size_t> order(placed_at.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell_of(a) < cell_of(b); });
+    Particles p;
+    for (const std::size_t k : order) p.add(placed_at[k], radii[k], density);
     return p;
 }
 
