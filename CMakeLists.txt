@@ -123,7 +123,7 @@ endif()
 # Fuzz targets (issue 7): configure a separate build with clang and -DGRANPRESS_FUZZ=ON.
 if(GRANPRESS_FUZZ)
   # Only the input readers the targets exercise: a fraction of the library to compile in CI.
-  set(input_sources core/quantity.cpp core/memory_budget.cpp material/size_distribution.cpp io/card.cpp
+  set(input_sources core/quantity.cpp core/memory_budget.cpp core/weighted_gauss.cpp material/size_distribution.cpp io/card.cpp
     io/csv.cpp io/atomic_file.cpp io/material_card.cpp io/scenario_card.cpp io/medium_card.cpp io/packing.cpp)
   list(TRANSFORM input_sources PREPEND ${CMAKE_SOURCE_DIR}/src/granpress/)
   add_library(granpress_inputs STATIC ${input_sources})

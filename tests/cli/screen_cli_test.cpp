@@ -70,11 +70,20 @@ TEST_CASE("screen --dem-check runs DEM beside the medium on the extreme rows", "
     REQUIRE(r.exit_code == 0);
     const auto table = io::read_csv(out.string());
     const auto status = static_cast<std::size_t>(table.column("dem_status"));
-    // The softest and the stiffest rows (by the medium's peak density) are checked, not the middle one.
-    CHECK(table.cells[0][status] == "ok");
-    CHECK(table.cells[1][status] == "not run");
-    CHECK(table.cells[2][status] == "ok");
+    const auto peak_density = static_cast<std::size_t>(table.column("max_relative_density"));
+    REQUIRE(table.cells.size() == 3);
+    // The rows of the lowest and the highest peak density of the medium are checked, the third is not.
+    // (Under the capped law the peak density need not be monotone in Py: the cap stiffens soft contacts.)
+    std::size_t lowest = 0, highest = 0;
+    for (std::size_t i = 1; i < 3; ++i) {
+        if (std::stod(table.cells[i][peak_density]) < std::stod(table.cells[lowest][peak_density])) lowest = i;
+        if (std::stod(table.cells[i][peak_density]) > std::stod(table.cells[highest][peak_density])) highest = i;
+    }
+    REQUIRE(lowest != highest);
+    for (std::size_t i = 0; i < 3; ++i)
+        CHECK(table.cells[i][status] == (i == lowest || i == highest ? "ok" : "not run"));
     const auto dem_d = static_cast<std::size_t>(table.column("dem_density_at_20MPa"));
-    // A softer granule (lower Py) compacts further in DEM too.
-    CHECK(std::stod(table.cells[0][dem_d]) > std::stod(table.cells[2][dem_d]));
+    // Of the two checked rows, the softer granule (lower Py, the lower row index) compacts further in DEM too.
+    const std::size_t softer = std::min(lowest, highest), stiffer = std::max(lowest, highest);
+    CHECK(std::stod(table.cells[softer][dem_d]) > std::stod(table.cells[stiffer][dem_d]));
 }

@@ -94,3 +94,31 @@ TEST_CASE("node doubling with friction at the cards' full resolution, cohort-wis
     CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::cohortwise, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }
+
+TEST_CASE("size classes: for Hertz contacts the Gauss classes converge spectrally (the pair integrand is smooth)",
+          "[medium][convergence]") {
+    // Every Hertz pair term scales as √R* (Ra + Rb)^{5/2} under affine strain: smooth in both sizes, so
+    // the surface-measure Gauss rule of the classes converges like a Gauss rule (measured: 9e-6 at 3
+    // classes, 3e-9 at 6). Equal-width bins converged at second order. (The capped law's
+    // per-particle δe = 2κ min(Ra, Rb) has a kink on Ra = Rb: there 3 classes are 2.3 % from converged.)
+    Material m = sieve_fraction(0.0);
+    MediumSettings s = test_settings(NormalModel::hertz, 12.0);
+    CurveRequest r;
+    r.target_density = 0.9;
+    r.points = 50;
+    auto curve = [&](int classes) {
+        s.size_classes = classes;
+        return run_curve(build_medium_model(m, s), r, IntegratorKind::algebraic);
+    };
+    const Curve reference = curve(16), three = curve(3), six = curve(6);
+    auto worst = [&](const Curve& a) {
+        double out = 0.0;
+        REQUIRE(a.points.size() == reference.points.size());
+        for (std::size_t k = 0; k < a.points.size(); ++k)
+            if (reference.points[k].axial_pressure > 0.01 * reference.peak_pressure)
+                out = std::max(out, std::abs(a.points[k].axial_pressure / reference.points[k].axial_pressure - 1.0));
+        return out;
+    };
+    CHECK(worst(three) < 1e-4);
+    CHECK(worst(six) < 1e-7);
+}

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
+
+#include "granpress/core/weighted_gauss.hpp"
 
 namespace granpress {
 namespace {
@@ -20,17 +23,9 @@ double number_density(const SizeDistribution& s, double d) {
     }
 }
 
-// Moment <d^k> of the number distribution over [a, b] by composite Simpson (smooth integrand).
+// Moment <d^k> of the number distribution over [a, b] (unnormalised; smooth integrand).
 double moment(const SizeDistribution& s, double a, double b, int k) {
-    const int n = 64;
-    const double h = (b - a) / n;
-    double sum = 0.0;
-    for (int i = 0; i <= n; ++i) {
-        const double d = a + i * h;
-        const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-        sum += w * number_density(s, d) * std::pow(d, k);
-    }
-    return sum * h / 3.0;
+    return integrate_smooth([&](double d) { return number_density(s, d) * std::pow(d, k); }, a, b);
 }
 
 }  // namespace
@@ -58,18 +53,32 @@ double SizeDistribution::largest() const {
 std::vector<SizeClass> SizeDistribution::to_classes(int count) const {
     if (shape == SizeShape::monodisperse) return {{diameter, 1.0}};
     if (shape == SizeShape::discrete) return classes;
-    count = std::max(count, 1);
+    // Contacts land on granules by surface, so the medium's pair sums are integrals over the
+    // surface measure n(d) d² in both ends' sizes: its Gauss rule is the best `count` classes.
+    const QuadratureRule rule = weighted_gauss([&](double d) { return number_density(*this, d) * d * d; },
+                                               min_diameter, max_diameter, std::clamp(count, 1, 64));
     std::vector<SizeClass> out;
-    const double width = (max_diameter - min_diameter) / count;
     double total_volume = 0.0;
-    for (int i = 0; i < count; ++i) {
-        const double a = min_diameter + i * width, b = a + width;
-        const double n0 = moment(*this, a, b, 0), n3 = moment(*this, a, b, 3);
-        out.push_back({std::cbrt(n3 / n0), n3});
-        total_volume += n3;
+    for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
+        out.push_back({rule.nodes[i], rule.weights[i] * rule.nodes[i]});  // volume = surface × d (× 1/6)
+        total_volume += out.back().volume_fraction;
     }
     for (auto& c : out) c.volume_fraction /= total_volume;
     return out;
+}
+
+double SizeDistribution::mean_particle_volume() const {
+    const double pi_6 = std::numbers::pi / 6.0;
+    switch (shape) {
+    case SizeShape::monodisperse: return pi_6 * diameter * diameter * diameter;
+    case SizeShape::discrete: {
+        double number = 0.0;  // per unit solid volume
+        for (auto& c : classes) number += c.volume_fraction / (pi_6 * std::pow(c.diameter, 3));
+        return 1.0 / number;
+    }
+    default:
+        return pi_6 * moment(*this, min_diameter, max_diameter, 3) / moment(*this, min_diameter, max_diameter, 0);
+    }
 }
 
 double SizeDistribution::sample_diameter(std::mt19937_64& rng) const {

@@ -31,10 +31,15 @@ struct SizeDistribution {
     double smallest() const;
     double largest() const;
 
-    // Volume-weighted classes: `count` equal-width bins in d between the sieve limits, each at
-    // the diameter that keeps the bin's number and volume moments (d = (<d^3>/<1>)^(1/3)).
+    // `count` classes (1 to 64) for the effective medium: the nodes of the Gauss rule for the
+    // surface measure n(d) d² on the sieve range, each carrying the volume its surface weight
+    // stands for. Sums over pairs of contacting classes are then Gauss quadratures of the bed's
+    // double integral over both ends' sizes, which equal-width bins approximate only at low order.
     // Monodisperse and discrete distributions return themselves whatever `count`.
     std::vector<SizeClass> to_classes(int count) const;
+
+    // Mean granule volume by number, m³ (exact, not from the classes).
+    double mean_particle_volume() const;
 
     // One granule diameter drawn by number (not by volume), for filling a die.
     double sample_diameter(std::mt19937_64& rng) const;

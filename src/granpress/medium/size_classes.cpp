@@ -43,6 +43,12 @@ ClassSet make_class_set(const Formulation& formulation, int classes_per_componen
         }
     ClassSet set = make_class_set(classes);
     set.component = std::move(component);
+    // N_v = D / v̄ scales every stress: the mean volume by number is taken exactly from the
+    // distributions, not from the classes (whose nodes are chosen for the pair sums).
+    double particles_per_volume = 0.0;
+    for (std::size_t k = 0; k < formulation.components.size(); ++k)
+        particles_per_volume += volume[k] / formulation.components[k].material.size.mean_particle_volume();
+    set.mean_particle_volume = 1.0 / particles_per_volume;
     return set;
 }
 

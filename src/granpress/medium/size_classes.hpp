@@ -22,7 +22,7 @@ struct ClassSet {
     std::vector<int> component;  // index into the formulation's components, per class
     std::vector<double> number_fraction;
     std::vector<double> surface_share;
-    double mean_particle_volume = 0.0;  // Σ n_i (4/3)π R_i³
+    double mean_particle_volume = 0.0;  // by number, m³: Σ n_i (4/3)π R_i³; exact from a formulation's distributions
 };
 
 ClassSet make_class_set(const std::vector<SizeClass>& classes);
