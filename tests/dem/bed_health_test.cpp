@@ -17,7 +17,8 @@ namespace {
 constexpr double radius = 100e-6;
 
 // Two equal spheres on the x axis, `distance` apart (centres), free of walls and gravity.
-Simulation pair_at(double distance, double time_step_factor = 0.05, bool check_stability = true) {
+Simulation pair_at(double distance, double time_step_factor = 0.05, bool check_stability = true,
+                   NormalModel model = NormalModel::thornton_ning_capped) {
     Particles p;
     p.add({0.0, 0.0, 0.0}, radius, test::mcc().true_density);
     p.add({distance, 0.0, 0.0}, radius, test::mcc().true_density);
@@ -26,6 +27,7 @@ Simulation pair_at(double distance, double time_step_factor = 0.05, bool check_s
     es.gravity = {};
     es.skin = 0.2 * radius;
     es.check_stability = check_stability;
+    es.normal_model = model;
     DieWalls walls;
     walls.enabled = {false, false, false};
     walls.die_radius = 1.0;
@@ -98,4 +100,13 @@ TEST_CASE("bed health: an overlap beyond the radius tells a crushed granule from
     fast.particles().velocity[0].x = 0.5 * speed;
     fast.particles().velocity[1].x = -0.5 * speed;
     CHECK_THAT(failure(fast, 1e30), Catch::StartsWith("diverged at step 0") && Catch::Contains("passed through each other"));
+}
+
+TEST_CASE("bed health: a crushed granule under the original law names the law as the cause", "[dem][health]") {
+    const std::string law = "The law is the original Thornton–Ning law";
+    Simulation capped = pair_at(0.9 * radius, 0.05, false);
+    CHECK_THAT(failure(capped, 1e30), Catch::Contains("the granule is crushed") && !Catch::Contains(law));
+    Simulation original = pair_at(0.9 * radius, 0.05, false, NormalModel::thornton_ning);
+    REQUIRE(original.pairs().normal_force[0] > 0.0);
+    CHECK_THAT(failure(original, 1e30), Catch::Contains("the granule is crushed") && Catch::Contains(law));
 }

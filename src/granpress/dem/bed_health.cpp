@@ -52,19 +52,28 @@ void check_bed_health(const Simulation& sim, double energy_supplied, double ener
                                               "passed through each other); {}, or lower the punch speed",
                                               where(), what, overlap, radius, smaller_step));
         const DieWalls& walls = sim.walls();
-        std::string column;
+        // The likely cause, in the user's terms: the uncapped law lets a plastic contact be pressed
+        // through at modest pressure whatever the bed; a thin bed (under 2.5 of its largest diameters)
+        // rests on a few load-bearing columns.
+        std::string cause;
+        if (sim.settings().normal_model == NormalModel::thornton_ning)
+            cause = " The law is the original Thornton–Ning law: a plastic contact never stiffens, so a granule can be "
+                    "pressed through at modest pressure; the capped law (max_plastic_indentation_ratio, the seed "
+                    "paper's modification) is what prevents it.";
         if (walls.is_on(Wall::upper_punch)) {
             const double largest = *std::max_element(p.radius.begin(), p.radius.end());
-            column = fmt::format(" The bed is {:.3g} largest granule diameters tall, so a few columns of granules carry "
-                                 "the punch: use more granules (or a narrower die) for this size distribution, or a "
-                                 "lower target pressure.", walls.height() / (2.0 * largest));
+            const double height = walls.height() / (2.0 * largest);
+            cause += height < 2.5 ? fmt::format(" The bed is {:.3g} largest granule diameters tall, so a few columns of "
+                                                "granules carry the punch: use more granules (or a narrower die) for "
+                                                "this size distribution, or a lower target pressure.", height)
+                                  : fmt::format(" The bed is {:.3g} largest granule diameters tall.", height);
         }
         return NumericalError(fmt::format(
             "stopped {}: {} by {:.4g} m, more than the radius {:.4g} m: the granule is crushed, not diverged (it closes "
             "at {:.3g} m/s under a normal force of {:.4g} N, {:.3g} MPa on its cross-section), and the contact law "
             "has no meaning for overlaps beyond the radius.{}",
             where(), what, overlap, radius, std::abs(approach_speed), force,
-            force / (std::numbers::pi * radius * radius) * 1e-6, column));
+            force / (std::numbers::pi * radius * radius) * 1e-6, cause));
     };
     const PairContacts& c = sim.pairs();
     for (std::size_t k = 0; k < c.size(); ++k) {
