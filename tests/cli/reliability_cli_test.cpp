@@ -27,7 +27,7 @@ TEST_CASE("granpress curve: cohorts or a scan grid beyond memory are refused wit
     const std::string base = "curve " + material + " --to-pressure '100 MPa' --size-classes 64 --orientation-nodes 1024";
     const Run cohorts = run_granpress(base + " --coordination-slope 12 --gap-nodes 1024", scratch);
     CHECK(cohorts.exit_code == 2);
-    CHECK_THAT(cohorts.err, Catch::Contains("cohorts (2080 class pairs x 1025 gap nodes x 1024 orientation nodes) needs about") &&
+    CHECK_THAT(cohorts.err, Catch::Contains("cohorts (4096 size pair types x 1025 gap nodes x 1024 orientation nodes) needs about") &&
                                 Catch::Contains("reduce size_classes, gap_nodes or orientation_nodes"));
     // The scan grid is the cohort-by-cohort integrators' store (cohorts x nodes); the default cohortwise
     // solver keeps one state per cohort and never needs it.

@@ -73,3 +73,38 @@ TEST_CASE("surface rule: contact shares sum to 1, equal classes reduce to the mo
     CHECK(b.axial == Approx(a.axial).epsilon(1e-12));
     CHECK(b.radial == Approx(a.radial).epsilon(1e-12));
 }
+
+TEST_CASE("surface rule over sizes: the triangle below the cap kink, counted twice, and mixtures split on their kink line",
+          "[medium][closure]") {
+    Material m = test_material();
+    m.size = SizeDistribution{};
+    m.size.shape = SizeShape::uniform_by_volume;
+    m.size.min_diameter = 200e-6;
+    m.size.max_diameter = 710e-6;
+    const auto pairs = make_pair_types(Formulation::single(m), NormalModel::thornton_ning_capped, 3);
+    REQUIRE(pairs.size() == 9);  // 3 outer × 3 inner nodes
+    double total = 0.0;
+    for (const PairType& p : pairs) {
+        total += p.share;
+        CHECK(p.share > 0.0);
+        CHECK(p.radius_b <= p.radius_a);  // below the kink line Rb = Ra
+        CHECK(p.radius_b >= 100e-6);
+        CHECK(p.radius_a <= 355e-6);
+    }
+    CHECK(total == Approx(1.0).epsilon(1e-14));
+    // Two components whose per-particle caps differ (κ 0.22 and 0.11): the kink is at 0.22 Ra = 0.11 Rb.
+    Material b = m;
+    b.max_plastic_indentation_ratio = 0.11;
+    Formulation mix;
+    mix.components = {{m, 0.5}, {b, 0.5}};
+    const auto mixed = make_pair_types(mix, NormalModel::thornton_ning_capped, 3);
+    // 9 + 9 within the components; across, below the line d_b = 2 d_a the outer range [200, 710] µm
+    // splits where 2 d_a passes 710 µm (2 × 9 pairs), above it d_a = d_b/2 ≥ 200 µm needs d_b ≥ 400 µm (9).
+    CHECK(mixed.size() == 45);
+    total = 0.0;
+    for (const PairType& p : mixed) {
+        total += p.share;
+        CHECK(p.share > 0.0);
+    }
+    CHECK(total == Approx(1.0).epsilon(1e-14));
+}

@@ -95,30 +95,50 @@ TEST_CASE("node doubling with friction at the cards' full resolution, cohort-wis
     CHECK(recovery < 5e-3);
 }
 
-TEST_CASE("size classes: for Hertz contacts the Gauss classes converge spectrally (the pair integrand is smooth)",
-          "[medium][convergence]") {
-    // Every Hertz pair term scales as √R* (Ra + Rb)^{5/2} under affine strain: smooth in both sizes, so
-    // the surface-measure Gauss rule of the classes converges like a Gauss rule (measured: 9e-6 at 3
-    // classes, 3e-9 at 6). Equal-width bins converged at second order. (The capped law's
-    // per-particle δe = 2κ min(Ra, Rb) has a kink on Ra = Rb: there 3 classes are 2.3 % from converged.)
-    Material m = sieve_fraction(0.0);
-    MediumSettings s = test_settings(NormalModel::hertz, 12.0);
+namespace {
+// Largest relative difference of the axial pressure from a 12-node reference along loading (above 1 %
+// of the peak), or of the in-die recovery (the unloading end's distance from the peak), whichever is larger.
+double size_node_error(NormalModel law, int nodes) {
+    MediumSettings s = test_settings(law, 12.0);
     CurveRequest r;
     r.target_density = 0.9;
     r.points = 50;
-    auto curve = [&](int classes) {
-        s.size_classes = classes;
-        return run_curve(build_medium_model(m, s), r, IntegratorKind::algebraic);
+    auto curve = [&](int n) {
+        s.size_classes = n;
+        return run_curve(build_medium_model(sieve_fraction(0.0), s), r, IntegratorKind::algebraic);
     };
-    const Curve reference = curve(16), three = curve(3), six = curve(6);
-    auto worst = [&](const Curve& a) {
-        double out = 0.0;
-        REQUIRE(a.points.size() == reference.points.size());
-        for (std::size_t k = 0; k < a.points.size(); ++k)
-            if (reference.points[k].axial_pressure > 0.01 * reference.peak_pressure)
-                out = std::max(out, std::abs(a.points[k].axial_pressure / reference.points[k].axial_pressure - 1.0));
-        return out;
-    };
-    CHECK(worst(three) < 1e-4);
-    CHECK(worst(six) < 1e-7);
+    const Curve reference = curve(12), a = curve(nodes);
+    REQUIRE(a.points.size() == reference.points.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.points.size(); ++k)
+        if (a.points[k].phase == Phase::load && reference.points[k].axial_pressure > 0.01 * reference.peak_pressure)
+            worst = std::max(worst, std::abs(a.points[k].axial_pressure / reference.points[k].axial_pressure - 1.0));
+    const double recovery = a.unload_end_stretch - a.peak_stretch;
+    const double reference_recovery = reference.unload_end_stretch - reference.peak_stretch;
+    return std::max(worst, std::abs(recovery / reference_recovery - 1.0));
+}
+}  // namespace
+
+TEST_CASE("size nodes: for Hertz contacts the pair quadrature converges exponentially (the integrand is smooth)",
+          "[medium][convergence]") {
+    // Every Hertz pair term scales as √R* (Ra + Rb)^{5/2} under affine strain: smooth in both sizes, so
+    // the iterated Gauss rules converge faster than any power (measured: 3.4e-4 at 3 nodes, 1.4e-7 at 6;
+    // a second-order rule, as equal-width classes were, gains a factor 4 from 3 to 6).
+    const double three = size_node_error(NormalModel::hertz, 3), six = size_node_error(NormalModel::hertz, 6);
+    CHECK(three < 1e-3);
+    CHECK(six < 1e-6);
+    CHECK(six < 1e-3 * three);
+}
+
+TEST_CASE("size nodes: the capped law, whose per-particle cap has a kink on Ra = Rb, at the default 3 nodes",
+          "[medium][convergence]") {
+    // The split along the kink keeps every Gauss rule on a smooth part; what remains converges at about
+    // third order (the orientation and birth quadratures' own kinks). Measured, frictionless, to D = 0.9
+    // and back: at 3 nodes 1.3 % in the loading pressure and 4.7 % in the in-die recovery (the larger),
+    // at 6 nodes 0.1 %. The bound guards that figure; the ratio, the order.
+    const double three = size_node_error(NormalModel::thornton_ning_capped, 3);
+    const double six = size_node_error(NormalModel::thornton_ning_capped, 6);
+    INFO("3 nodes: " << three << ", 6 nodes: " << six);
+    CHECK(three < 6e-2);
+    CHECK(six < 0.125 * three);
 }

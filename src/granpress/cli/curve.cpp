@@ -255,7 +255,7 @@ void add_curve(CLI::App& app) {
         ->check(CLI::Range(0.0, 100.0));
     sub->add_option("--orientation-nodes", o->orientation_nodes, "Gauss–Legendre nodes in cos θ0")->check(CLI::Range(2, 1024));
     sub->add_option("--gap-nodes", o->gap_nodes, "birth / gap nodes of the closure")->check(CLI::Range(1, 1024));
-    sub->add_option("--size-classes", o->size_classes, "size classes of the card's distribution")->check(CLI::Range(1, 64));
+    sub->add_option("--size-classes", o->size_classes, "Gauss nodes per contact end's size (n² pair types per component with sieve limits)")->check(CLI::Range(1, 64));
     sub->add_option("--out", o->out, "CSV of the curve");
     sub->add_option("--plot", o->plot, "PNG plot of pressure against density (needs --out)");
     sub->add_option("--json", o->json, "JSON summary");

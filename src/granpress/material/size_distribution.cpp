@@ -10,25 +10,24 @@
 namespace granpress {
 namespace {
 
-// Number density in d, unnormalised. For uniform-by-volume the volume density is constant,
-// so the number density goes as d^-3.
-double number_density(const SizeDistribution& s, double d) {
-    switch (s.shape) {
+// Moment <d^k> of the number distribution over [a, b] (unnormalised; smooth integrand).
+double moment(const SizeDistribution& s, double a, double b, int k) {
+    return integrate_smooth([&](double d) { return s.number_density(d) * std::pow(d, k); }, a, b);
+}
+
+}  // namespace
+
+// For uniform-by-volume the volume density is constant, so the number density goes as d^-3.
+double SizeDistribution::number_density(double d) const {
+    switch (shape) {
     case SizeShape::uniform_by_volume: return 1.0 / (d * d * d);
     case SizeShape::log_normal: {
-        const double z = std::log(d / s.median_diameter) / std::log(s.geometric_std);
+        const double z = std::log(d / median_diameter) / std::log(geometric_std);
         return std::exp(-0.5 * z * z) / d;
     }
     default: return 0.0;
     }
 }
-
-// Moment <d^k> of the number distribution over [a, b] (unnormalised; smooth integrand).
-double moment(const SizeDistribution& s, double a, double b, int k) {
-    return integrate_smooth([&](double d) { return number_density(s, d) * std::pow(d, k); }, a, b);
-}
-
-}  // namespace
 
 double SizeDistribution::smallest() const {
     switch (shape) {
@@ -55,7 +54,7 @@ std::vector<SizeClass> SizeDistribution::to_classes(int count) const {
     if (shape == SizeShape::discrete) return classes;
     // Contacts land on granules by surface, so the medium's pair sums are integrals over the
     // surface measure n(d) d² in both ends' sizes: its Gauss rule is the best `count` classes.
-    const QuadratureRule rule = weighted_gauss([&](double d) { return number_density(*this, d) * d * d; },
+    const QuadratureRule rule = weighted_gauss([&](double d) { return number_density(d) * d * d; },
                                                min_diameter, max_diameter, std::clamp(count, 1, 64));
     std::vector<SizeClass> out;
     double total_volume = 0.0;

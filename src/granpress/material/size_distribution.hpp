@@ -41,6 +41,11 @@ struct SizeDistribution {
     // Mean granule volume by number, m³ (exact, not from the classes).
     double mean_particle_volume() const;
 
+    // Sieve limits with a shape (uniform by volume, log-normal): a density in d, not classes.
+    bool continuous() const { return shape == SizeShape::uniform_by_volume || shape == SizeShape::log_normal; }
+    // The number density in d of a continuous distribution, unnormalised (0 otherwise).
+    double number_density(double d) const;
+
     // One granule diameter drawn by number (not by volume), for filling a die.
     double sample_diameter(std::mt19937_64& rng) const;
 

@@ -119,10 +119,9 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
     m.settings = settings;
     if (settings.closure.kind == ClosureKind::neighbour_shell && !settings.closure.table_count.empty())
         m.settings.closure.initial_coordination = settings.closure.table_count.front();
-    const ClassSet set = make_class_set(formulation, settings.size_classes);
-    m.pairs = make_pair_types(formulation, settings.model, set);
-    m.mean_particle_volume = set.mean_particle_volume;
-    m.particles_per_solid_volume = 1.0 / set.mean_particle_volume;
+    m.pairs = make_pair_types(formulation, settings.model, settings.size_classes);
+    m.mean_particle_volume = mean_particle_volume(formulation);
+    m.particles_per_solid_volume = 1.0 / m.mean_particle_volume;
 
     std::vector<double> c, wc;
     gauss_legendre(settings.orientation_nodes, 0.0, 1.0, c, wc);  // ⟨·⟩ over c uniform on [0, 1]
@@ -132,7 +131,7 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
     // functions and the output peaks: 512 bytes bounds it.
     const double cohort_count = static_cast<double>(m.pairs.size() * gaps.size() * c.size());
     require_memory(512.0 * cohort_count,
-                   fmt::format("an effective medium of {:.3g} cohorts ({} class pairs x {} gap nodes x {} orientation "
+                   fmt::format("an effective medium of {:.3g} cohorts ({} size pair types x {} gap nodes x {} orientation "
                                "nodes)", cohort_count, m.pairs.size(), gaps.size(), c.size()),
                    "reduce size_classes, gap_nodes or orientation_nodes");
     m.cohorts.reserve(static_cast<std::size_t>(cohort_count));
