@@ -15,7 +15,7 @@ namespace granpress::medium {
 // are of this type; the rule (size_classes.cpp) is that a contact end lands on a class in
 // proportion to that class's share of the particle surface.
 struct PairType {
-    int class_a = 0, class_b = 0;
+    int class_a = 0, class_b = 0;  // the ends' components (their classes, for pair types over a ClassSet)
     double radius_a = 0.0, radius_b = 0.0;
     double contact_distance = 0.0;  // Ra + Rb: centre distance at first touch
     double share = 1.0;

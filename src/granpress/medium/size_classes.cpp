@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <numbers>
+#include <utility>
 
 #include "granpress/contact/pair.hpp"
 #include "granpress/core/error.hpp"
@@ -30,23 +30,6 @@ ClassSet make_class_set(const std::vector<SizeClass>& classes) {
         set.mean_particle_volume += set.number_fraction[i] * (4.0 / 3.0) * std::numbers::pi * r * r * r;
     }
     for (auto& s : set.surface_share) s /= surface_total;
-    return set;
-}
-
-ClassSet make_class_set(const Formulation& formulation, int classes_per_component) {
-    if (formulation.components.empty()) throw InputError("a formulation needs at least one component");
-    const std::vector<double> volume = formulation.volume_fractions();
-    std::vector<SizeClass> classes;
-    std::vector<int> component;
-    for (std::size_t k = 0; k < formulation.components.size(); ++k)
-        for (SizeClass c : formulation.components[k].material.size.to_classes(classes_per_component)) {
-            c.volume_fraction *= volume[k];
-            classes.push_back(c);
-            component.push_back(static_cast<int>(k));
-        }
-    ClassSet set = make_class_set(classes);
-    set.component = std::move(component);
-    set.mean_particle_volume = mean_particle_volume(formulation);
     return set;
 }
 

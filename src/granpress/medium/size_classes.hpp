@@ -8,25 +8,23 @@
 
 namespace granpress::medium {
 
-// Pair-contact-frequency rule ("surface rule"): a contact end lands on class i in proportion to
-// that class's share of the particle surface, s_i = n_i R_i² / Σ n_j R_j² (n by number). The
-// share of all contacts between classes i ≤ j is then (2 − δij) s_i s_j, which sums to 1 and
-// gives class i the coordination Z R_i²/⟨R²⟩ (big granules have more neighbours, as in a real
-// bed). Monodisperse: one pair type with share 1.
-// Mixtures: every component contributes its own classes (volume fractions scaled by the
-// component's share of the solid volume) and the same rule runs over all of them, so components
-// touch each other in proportion to their surface (random mixing). One component of fraction 1
-// gives exactly the single-material classes.
+// Pair-contact-frequency rule ("surface rule"): a contact end lands on a granule in proportion to
+// its share of the particle surface, s_i = n_i R_i² / Σ n_j R_j² (n by number). The share of all
+// contacts between classes i ≤ j is then (2 − δij) s_i s_j, which sums to 1 and gives class i the
+// coordination Z R_i²/⟨R²⟩ (big granules have more neighbours, as in a real bed). Monodisperse: one
+// pair type with share 1. Mixtures: the same rule over all components (random mixing), each
+// component's surface share from its volume fraction and d32; one component of fraction 1 gives
+// exactly the single material. For distributions with sieve limits the sums over classes become
+// Gauss quadratures of the integral over both ends' sizes (make_pair_types with size nodes).
 struct ClassSet {
     std::vector<SizeClass> classes;
-    std::vector<int> component;  // index into the formulation's components, per class
+    std::vector<int> component;  // index into the formulation's components, per class (0: one material)
     std::vector<double> number_fraction;
     std::vector<double> surface_share;
-    double mean_particle_volume = 0.0;  // by number, m³: Σ n_i (4/3)π R_i³; exact from a formulation's distributions
+    double mean_particle_volume = 0.0;  // by number, m³: Σ n_i (4/3)π R_i³
 };
 
 ClassSet make_class_set(const std::vector<SizeClass>& classes);
-ClassSet make_class_set(const Formulation& formulation, int classes_per_component);
 
 // Pair types over the class set, each with the contact law of its two materials and sizes
 // (DESIGN 1.1, 1.3).
