@@ -54,7 +54,7 @@ std::vector<SizeClass> SizeDistribution::to_classes(int count) const {
     if (shape == SizeShape::discrete) return classes;
     // Contacts land on granules by surface, so the medium's pair sums are integrals over the
     // surface measure n(d) d² in both ends' sizes: its Gauss rule is the best `count` classes.
-    const QuadratureRule rule = weighted_gauss([&](double d) { return number_density(d) * d * d; },
+    const QuadratureRule rule = weighted_gauss([&](double d) { return surface_density(d); },
                                                min_diameter, max_diameter, std::clamp(count, 1, 64));
     std::vector<SizeClass> out;
     double total_volume = 0.0;

@@ -45,6 +45,8 @@ struct SizeDistribution {
     bool continuous() const { return shape == SizeShape::uniform_by_volume || shape == SizeShape::log_normal; }
     // The number density in d of a continuous distribution, unnormalised (0 otherwise).
     double number_density(double d) const;
+    // Its surface density n(d) d², unnormalised: the measure contacts land by (the surface rule).
+    double surface_density(double d) const { return number_density(d) * d * d; }
 
     // One granule diameter drawn by number (not by volume), for filling a die.
     double sample_diameter(std::mt19937_64& rng) const;

@@ -55,10 +55,10 @@ PairType pair_type(const Formulation& formulation, NormalModel model, int compon
     return p;
 }
 
-// One component's sizes as the surface rule sees them: the density n(d) d² on the sieve range.
+// One component's sizes as the surface rule sees them: its surface density on the sieve range.
 struct SurfaceDensity {
     const SizeDistribution& size;
-    double operator()(double d) const { return size.number_density(d) * d * d; }
+    double operator()(double d) const { return size.surface_density(d); }
 };
 
 // The line d_b = ratio · d_a on which the per-particle cap δe = 2 min(κa Ra, κb Rb) has its kink;
