@@ -22,10 +22,12 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
         hi = {std::max(hi.x, position[i].x), std::max(hi.y, position[i].y), std::max(hi.z, position[i].z)};
         r_max = std::max(r_max, radius[i]);
     }
-    // A cell as wide as the largest cut-off: every candidate is in the 27 cells around.
+    // Cells half as wide as the largest cut-off 2 r_max + skin, and each sphere searches only the
+    // cells its own reach R_i + r_max + skin overlaps: a small granule of a wide sieve cut looks
+    // at a few times less volume than in the 27 cells of the largest cut-off (the list is the same).
     // Never more than 1024 cells along an axis: a cloud spread out wide gets wider cells.
     const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    const double cell = std::max(2.0 * r_max + skin, extent / 1000.0);
+    const double cell = std::max(r_max + 0.5 * skin, extent / 1000.0);
     auto cells_along = [&](double a, double b) { return static_cast<long>(std::floor((b - a) / cell)) + 1; };
     const long nx = cells_along(lo.x, hi.x), ny = cells_along(lo.y, hi.y), nz = cells_along(lo.z, hi.z);
     auto index_along = [&](double v, double a, long count) {
@@ -57,20 +59,23 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
         auto& block = blocks[t];
         std::vector<std::uint32_t> partners;
         for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
-            const long c = cell_of[i];
-            const long cx = c % nx, cy = (c / nx) % ny, cz = c / (nx * ny);
+            // Every partner j is closer than R_i + R_j + skin ≤ reach along each axis; the margin
+            // covers the rounding of x ± reach (the cell index is monotone in the coordinate).
+            const double reach = (radius[i] + r_max + skin) * (1.0 + 1e-9);
+            const Vec3& xi = position[i];
+            const long x0 = index_along(xi.x - reach, lo.x, nx), x1 = index_along(xi.x + reach, lo.x, nx);
+            const long y0 = index_along(xi.y - reach, lo.y, ny), y1 = index_along(xi.y + reach, lo.y, ny);
+            const long z0 = index_along(xi.z - reach, lo.z, nz), z1 = index_along(xi.z + reach, lo.z, nz);
             partners.clear();
-            for (long dz = -1; dz <= 1; ++dz)
-                for (long dy = -1; dy <= 1; ++dy)
-                    for (long dx = -1; dx <= 1; ++dx) {
-                        const long x = cx + dx, y = cy + dy, z = cz + dz;
-                        if (x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) continue;
+            for (long z = z0; z <= z1; ++z)
+                for (long y = y0; y <= y1; ++y)
+                    for (long x = x0; x <= x1; ++x) {
                         const auto k = static_cast<std::size_t>((z * ny + y) * nx + x);
                         for (std::uint32_t m = count[k]; m < count[k + 1]; ++m) {
                             const std::uint32_t j = members[m];
                             if (j <= i) continue;
                             const double cut = radius[i] + radius[j] + skin;
-                            if (norm2(position[j] - position[i]) < cut * cut) partners.push_back(j);
+                            if (norm2(position[j] - xi) < cut * cut) partners.push_back(j);
                         }
                     }
             std::sort(partners.begin(), partners.end());
