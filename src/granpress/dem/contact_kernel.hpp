@@ -29,6 +29,8 @@ struct ContactKinematics {
     Vec3 relative_angular_velocity;  // ω1 − ω2
 };
 
+// What one evaluation gives besides the updated history (which evaluate_contact writes in place:
+// returning it inside the outcome cost a 168-byte zero fill and copy per contact and step).
 struct ContactOutcome {
     double normal_force = 0.0;      // law force + damping, ≥ 0, pushes the bodies apart
     Vec3 tangential_force;          // on the first body
@@ -36,7 +38,6 @@ struct ContactOutcome {
     double bound_stiffness = 0.0;   // kn,el + 3.5 kt for the Gershgorin bound (DESIGN 1.7)
     contact::Regime regime = contact::Regime::separated;
     bool sliding = false;
-    ContactHistory history;
 
     // Force on the first body.
     Vec3 force_on_first(const Vec3& n) const { return tangential_force - normal_force * n; }
@@ -58,17 +59,18 @@ inline constexpr double sphere_rotation_factor = 3.5;
 
 // `damping_ratio` ζ gives the viscous normal force c·(approach speed), c = 2ζ√(m* kn,el)
 // (the optional small bed damping of DESIGN 1.4; zero in collide and in energy tests).
-inline ContactOutcome evaluate_contact(const contact::ContactLaw& law, const ContactHistory& history,
+// `history` goes in as the last step left it and comes out updated.
+inline ContactOutcome evaluate_contact(const contact::ContactLaw& law, ContactHistory& history,
                                        const ContactKinematics& k, double effective_mass, double damping_ratio,
                                        double dt) {
     ContactOutcome out;
     const contact::NormalState s = contact::evaluate_normal(law.normal, k.overlap, history.normal);
-    out.history.normal = s.history;
+    history.normal = s.history;
     out.regime = s.regime;
     if (s.regime == contact::Regime::separated) {
         // Apart: the springs carry nothing; the normal history stays until g_hist (DESIGN 1.2).
-        out.history.tangential = {};
-        out.history.rolling = {};
+        history.tangential = {};
+        history.rolling = {};
         return out;
     }
     // The elastic (unloading) stiffness 2E*a, never the plastic slope (DESIGN 1.7).
@@ -80,13 +82,15 @@ inline ContactOutcome evaluate_contact(const contact::ContactLaw& law, const Con
                                                                     k.slip_increment, s.contact_radius, s.force);
     out.tangential_force = t.force;
     out.sliding = t.sliding;
-    out.history.tangential = t.history;
+    history.tangential = t.history;
     if (law.rolling.friction > 0.0) {
         const contact::RollingState r = contact::evaluate_rolling(law.rolling, history.rolling, k.normal,
                                                                   k.relative_angular_velocity,
                                                                   k.relative_angular_velocity * dt, s.stiffness, s.force);
         out.rolling_torque = r.torque;
-        out.history.rolling = r.history;
+        history.rolling = r.history;
+    } else {
+        history.rolling = {};
     }
     out.bound_stiffness = kn_elastic + sphere_rotation_factor * t.history.stiffness;
     return out;

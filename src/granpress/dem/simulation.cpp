@@ -29,6 +29,7 @@ Simulation::Simulation(const Material& material, const EngineSettings& settings,
     if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
     for (auto& w : s_.wall) resize_walls(w, s_.particles.size());
     s_.stability_ratio.assign(s_.particles.size(), std::numeric_limits<double>::infinity());
+    derive_wall_remembers();
     rebuild_neighbours();
     compute_forces();
 }
@@ -36,6 +37,16 @@ Simulation::Simulation(const Material& material, const EngineSettings& settings,
 Simulation::Simulation(const Material& material, SimulationState state)
     : material_(material), same_material_(material), s_(std::move(state)) {
     if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
+    derive_wall_remembers();
+}
+
+void Simulation::derive_wall_remembers() {
+    for (int wi = 0; wi < wall_count; ++wi) {
+        const auto& history = s_.wall[wi].history;
+        auto& remembers = wall_remembers_[wi];
+        remembers.resize(history.size());
+        for (std::size_t i = 0; i < history.size(); ++i) remembers[i] = !history[i].empty();
+    }
 }
 
 void Simulation::rebuild_neighbours() {
@@ -105,7 +116,6 @@ void Simulation::evaluate_pairs(long& evaluations) {
         kin.relative_angular_velocity = w[i] - w[j];
         const double effective_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
         const ContactOutcome out = evaluate_contact(law, history, kin, effective_mass, s_.settings.damping_ratio, dt);
-        history = out.history;
         if (out.regime == contact::Regime::separated) {
             clear();
             continue;
@@ -157,28 +167,30 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
         for (int wi = 0; wi < wall_count; ++wi) {
             WallContacts& wc = s_.wall[wi];
             const Wall wall = static_cast<Wall>(wi);
-            ContactHistory& history = wc.history[i];
+            std::uint8_t& remembers = wall_remembers_[wi][i];
             auto clear = [&] {
                 if (wc.regime[i] == contact::Regime::separated) return;  // zero already (invariant)
                 wc.normal_force[i] = 0.0;
                 wc.regime[i] = contact::Regime::separated;
             };
-            if (!s_.walls.is_on(wall)) {
+            if (!s_.walls.is_on(wall) || (!remembers && clearly_apart(s_.walls, wall, p.position[i], p.radius[i]))) {
                 clear();
                 continue;
             }
             const WallGeometry g = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]);
-            if (g.overlap <= 0.0 && history.empty()) {
+            if (g.overlap <= 0.0 && !remembers) {
                 clear();
                 continue;
             }
+            ContactHistory& history = wc.history[i];
             ++local;
             const contact::PairProperties props = wall == Wall::die
                                                       ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
                                                       : contact::particle_flat_wall(material_, p.radius[i]);
             const contact::ContactLaw law = contact::make_contact_law(props, s_.settings.normal_model, material_.rolling);
-            if (!history.empty() && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap)) {
+            if (remembers && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap)) {
                 history = {};
+                remembers = 0;
                 clear();
                 continue;
             }
@@ -192,7 +204,7 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
             kin.slip_increment = (dv + lever * cross(p.angular_velocity[i], g.normal)) * dt;
             kin.relative_angular_velocity = p.angular_velocity[i];
             const ContactOutcome out = evaluate_contact(law, history, kin, p.mass[i], s_.settings.damping_ratio, dt);
-            history = out.history;
+            remembers = !history.empty();
             if (out.regime == contact::Regime::separated) {
                 clear();
                 continue;
@@ -326,6 +338,7 @@ std::size_t Simulation::memory_bytes() const {
                     bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia);
     for (const auto& w : s_.wall)
         b += bytes(w.history) + bytes(w.normal_force) + bytes(w.regime);
+    for (const auto& r : wall_remembers_) b += bytes(r);
     const auto& c = s_.pairs;
     b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.force_on_first) + bytes(c.torque_on_first) +
          bytes(c.torque_on_second) + bytes(c.normal_force) + bytes(c.bound_stiffness) +

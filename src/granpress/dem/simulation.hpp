@@ -2,7 +2,10 @@
 // The DEM engine's state and its step (DESIGN 1.7): spheres, the die, the contact store, and
 // velocity Verlet with rotations. Forces are computed per contact in parallel and summed per
 // particle in one fixed order, so a run is bitwise the same for any thread count. No I/O.
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "granpress/contact/same_material_pairs.hpp"
 #include "granpress/dem/simulation_state.hpp"
@@ -65,6 +68,7 @@ private:
     void evaluate_pairs(long& evaluations);
     void sum_particle_forces(bool kick, long& evaluations, long& unstable);
     void sum_wall_forces();
+    void derive_wall_remembers();  // wall_remembers_ from the wall histories
     // The forces of the current positions (pairs, then each particle's sum and walls) and, with
     // `kick`, the second half kick; returns the lowest particle violating the stability bound
     // (the particle count if none).
@@ -74,6 +78,10 @@ private:
     Material material_;
     contact::SameMaterialPairs same_material_;  // the pair properties of material_ with material_
     SimulationState s_;
+    // 1 where a wall contact's history is alive (!s_.wall[w].history[i].empty()): derived from the
+    // state, rebuilt by both constructors. Particles far from a wall with none are skipped without
+    // touching their 80-byte histories (a cache line each, three walls, every particle, every step).
+    std::array<std::vector<std::uint8_t>, wall_count> wall_remembers_;
 };
 
 }  // namespace granpress::dem
