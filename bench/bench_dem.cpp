@@ -89,7 +89,7 @@ void BM_dem_reference_bed(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(0));
     omp_set_num_threads(threads);
     Simulation sim = reference_bed();
-    const long evaluations0 = sim.contact_evaluations();
+    const long evaluations0 = sim.contact_evaluations(), rebuilds0 = sim.rebuild_count();
     long steps = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (auto _ : state) {
@@ -106,6 +106,7 @@ void BM_dem_reference_bed(benchmark::State& state) {
     state.counters["bytes_per_particle"] = static_cast<double>(sim.memory_bytes()) / n;
     state.counters["particles"] = n;
     state.counters["pairs_per_particle"] = static_cast<double>(sim.pairs().size()) / n;
+    state.counters["steps_per_rebuild"] = static_cast<double>(steps) / std::max(1L, sim.rebuild_count() - rebuilds0);
 }
 BENCHMARK(BM_dem_reference_bed)->Arg(1)->Arg(2)->UseRealTime()->MinTime(3.0)->Unit(benchmark::kMicrosecond);
 
