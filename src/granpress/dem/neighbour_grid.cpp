@@ -42,10 +42,18 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
         ++count[static_cast<std::size_t>(c) + 1];
     }
     for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
-    std::vector<std::uint32_t> members(n);
+    // The spheres in cell order, with their centres and radii beside them: a row of cells along x
+    // is one contiguous run, read straight through.
+    struct Member {
+        Vec3 x;
+        double radius;
+        std::uint32_t index;
+    };
+    std::vector<Member> members(n);
     {
         std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) members[fill[static_cast<std::size_t>(cell_of[i])]++] = static_cast<std::uint32_t>(i);
+        for (std::size_t i = 0; i < n; ++i)
+            members[fill[static_cast<std::size_t>(cell_of[i])]++] = {position[i], radius[i], static_cast<std::uint32_t>(i)};
     }
     // Each thread searches one contiguous block of first particles and the blocks are joined in
     // order: the same sorted list as one thread would make, for any thread count.
@@ -68,16 +76,15 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
             const long z0 = index_along(xi.z - reach, lo.z, nz), z1 = index_along(xi.z + reach, lo.z, nz);
             partners.clear();
             for (long z = z0; z <= z1; ++z)
-                for (long y = y0; y <= y1; ++y)
-                    for (long x = x0; x <= x1; ++x) {
-                        const auto k = static_cast<std::size_t>((z * ny + y) * nx + x);
-                        for (std::uint32_t m = count[k]; m < count[k + 1]; ++m) {
-                            const std::uint32_t j = members[m];
-                            if (j <= i) continue;
-                            const double cut = radius[i] + radius[j] + skin;
-                            if (norm2(position[j] - xi) < cut * cut) partners.push_back(j);
-                        }
+                for (long y = y0; y <= y1; ++y) {
+                    const auto row = static_cast<std::size_t>((z * ny + y) * nx);
+                    for (std::uint32_t m = count[row + x0]; m < count[row + x1 + 1]; ++m) {
+                        const Member& other = members[m];
+                        if (other.index <= i) continue;
+                        const double cut = radius[i] + other.radius + skin;
+                        if (norm2(other.x - xi) < cut * cut) partners.push_back(other.index);
                     }
+                }
             std::sort(partners.begin(), partners.end());
             for (std::uint32_t j : partners) block.emplace_back(static_cast<std::uint32_t>(i), j);
         }
