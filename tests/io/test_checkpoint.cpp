@@ -108,11 +108,8 @@ DemCheckpoint sample_checkpoint() {
     s.pairs.rebuild({{0, 1}, {0, 5}, {1, 2}, {2, 6}, {3, 4}, {4, 6}}, n);
     const std::size_t m = s.pairs.size();
     for (auto& h : s.pairs.history) h = f.history();
-    s.pairs.force_on_first = f.vecs(m);
-    s.pairs.torque_on_first = f.vecs(m);
-    s.pairs.torque_on_second = f.vecs(m);
+    for (auto& forces : s.pairs.forces) forces = {f.vec(), f.vec(), f.vec(), f.number()};
     s.pairs.normal_force = f.numbers(m);
-    s.pairs.bound_stiffness = f.numbers(m);
     s.pairs.regime = f.regimes(m);
     for (auto& w : s.wall) {
         w.history.resize(n);
@@ -187,6 +184,8 @@ TEST_CASE("a checkpoint encoded and decoded is the same state, bit for bit", "[i
     CHECK(s.pairs.particle_entry == t.pairs.particle_entry);
     CHECK(std::memcmp(s.pairs.history.data(), t.pairs.history.data(), s.pairs.history.size() * sizeof(dem::ContactHistory)) == 0);
     CHECK(s.pairs.regime == t.pairs.regime);
+    REQUIRE(t.pairs.forces.size() == s.pairs.forces.size());
+    CHECK(std::memcmp(s.pairs.forces.data(), t.pairs.forces.data(), s.pairs.forces.size() * sizeof(dem::PairForces)) == 0);
     CHECK(t.walls.enabled == s.walls.enabled);
     CHECK(t.settings.normal_model == NormalModel::thornton_ning);
     CHECK(t.steps == 123456);

@@ -46,11 +46,8 @@ void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint3
     second = std::move(new_second);
     history = std::move(new_history);
     const std::size_t n = first.size();
-    force_on_first.assign(n, {});
-    torque_on_first.assign(n, {});
-    torque_on_second.assign(n, {});
+    forces.assign(n, {});
     normal_force.assign(n, 0.0);
-    bound_stiffness.assign(n, 0.0);
     regime.assign(n, contact::Regime::separated);
 
     particle_offset.assign(particle_count + 1, 0);

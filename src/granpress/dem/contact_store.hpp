@@ -11,14 +11,22 @@
 
 namespace granpress::dem {
 
+// What a touching pair adds to its two particles, in one record: the per-particle sum reads one
+// or two cache lines per contact instead of one per array.
+struct PairForces {
+    Vec3 on_first;          // force on the first particle (the second gets −F)
+    Vec3 torque_on_first, torque_on_second;
+    double bound_stiffness = 0.0;  // kn,el + 3.5 kt (DESIGN 1.7)
+};
+
 struct PairContacts {
     std::vector<std::uint32_t> first, second;  // i < j
     std::vector<ContactHistory> history;
     // Outcome of the last evaluation (zero for pairs not touching). The overlap and the elastic
     // energy are not stored: Simulation::pair_overlap and elastic_energy give them from the
     // positions, histories and regimes, with the engine's own arithmetic (issue 4: heap).
-    std::vector<Vec3> force_on_first, torque_on_first, torque_on_second;
-    std::vector<double> normal_force, bound_stiffness;
+    std::vector<PairForces> forces;
+    std::vector<double> normal_force;
     std::vector<contact::Regime> regime;
 
     // Per-particle lists of (contact, is_first), each in increasing contact order, so that every

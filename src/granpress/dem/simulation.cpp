@@ -83,11 +83,8 @@ void Simulation::evaluate_pairs(long& evaluations) {
         const double dist2 = norm2(d);
         auto clear = [&] {
             if (c.regime[k] == contact::Regime::separated) return;  // zero already (invariant)
-            c.force_on_first[k] = {};
-            c.torque_on_first[k] = {};
-            c.torque_on_second[k] = {};
+            c.forces[k] = {};
             c.normal_force[k] = 0.0;
-            c.bound_stiffness[k] = 0.0;
             c.regime[k] = contact::Regime::separated;
         };
         if (history.empty() && dist2 >= reach * reach) {  // the common case: a candidate not touching
@@ -121,11 +118,9 @@ void Simulation::evaluate_pairs(long& evaluations) {
             continue;
         }
         const Vec3 spin = cross(normal, out.tangential_force);
-        c.force_on_first[k] = out.force_on_first(normal);
-        c.torque_on_first[k] = lever_i * spin + out.rolling_torque;
-        c.torque_on_second[k] = lever_j * spin - out.rolling_torque;
+        c.forces[k] = {out.force_on_first(normal), lever_i * spin + out.rolling_torque,
+                       lever_j * spin - out.rolling_torque, out.bound_stiffness};
         c.normal_force[k] = out.normal_force;
-        c.bound_stiffness[k] = out.bound_stiffness;
         c.regime[k] = out.regime;
     }
 #pragma omp atomic
@@ -151,18 +146,16 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
         Vec3 force = p.mass[i] * s_.settings.gravity;
         Vec3 torque{};
         double stiffness = 0.0;
+        // Without branches: about half the candidates are apart, unpredictably, and a pair apart
+        // holds +0.0 forces (the invariant of evaluate_pairs), which change no sum that starts at
+        // +0.0 (round to nearest never makes −0.0 from it): the same bits as skipping them.
         for (std::uint32_t e = c.particle_offset[i]; e < c.particle_offset[i + 1]; ++e) {
             const std::uint32_t entry = c.particle_entry[e];
-            const std::uint32_t k = entry >> 1;
-            if (c.regime[k] == contact::Regime::separated) continue;
-            if (entry & 1u) {
-                force += c.force_on_first[k];
-                torque += c.torque_on_first[k];
-            } else {
-                force -= c.force_on_first[k];
-                torque += c.torque_on_second[k];
-            }
-            stiffness += c.bound_stiffness[k];
+            const PairForces& f = c.forces[entry >> 1];
+            const bool first = entry & 1u;
+            force += first ? f.on_first : -f.on_first;
+            torque += first ? f.torque_on_first : f.torque_on_second;
+            stiffness += f.bound_stiffness;
         }
         for (int wi = 0; wi < wall_count; ++wi) {
             WallContacts& wc = s_.wall[wi];
@@ -340,8 +333,7 @@ std::size_t Simulation::memory_bytes() const {
         b += bytes(w.history) + bytes(w.normal_force) + bytes(w.regime);
     for (const auto& r : wall_remembers_) b += bytes(r);
     const auto& c = s_.pairs;
-    b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.force_on_first) + bytes(c.torque_on_first) +
-         bytes(c.torque_on_second) + bytes(c.normal_force) + bytes(c.bound_stiffness) +
+    b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.forces) + bytes(c.normal_force) +
          bytes(c.regime) + bytes(c.particle_offset) + bytes(c.particle_entry);
     return b + bytes(s_.position_at_rebuild) + bytes(s_.stability_ratio);
 }

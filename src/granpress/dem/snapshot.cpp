@@ -48,7 +48,7 @@ ParticleSnapshot take_particle_snapshot(const Simulation& sim) {
         }
         s.max_overlap_ratio[i] = std::max(s.max_overlap_ratio[i], overlap / p.radius[i]);
         s.max_overlap_ratio[j] = std::max(s.max_overlap_ratio[j], overlap / p.radius[j]);
-        const Vec3 f = c.force_on_first[k];
+        const Vec3 f = c.forces[k].on_first;
         add_dyad(s.stress[i], f, (p.radius[i] - 0.5 * overlap) * normal, -1.0 / volume[i]);
         add_dyad(s.stress[j], -f, -(p.radius[j] - 0.5 * overlap) * normal, -1.0 / volume[j]);
     }
@@ -85,7 +85,7 @@ std::vector<ContactRecord> contact_records(const Simulation& sim, const Referenc
         r.max_overlap = c.history[k].normal.max_overlap;
         r.normal_force = c.normal_force[k];
         const Vec3 n = d * (1.0 / norm(d));
-        const Vec3 f = c.force_on_first[k];
+        const Vec3 f = c.forces[k].on_first;
         r.tangential_force = norm(f - dot(f, n) * n);
         r.regime = c.regime[k];
         out.push_back(r);

@@ -26,7 +26,7 @@
 
 namespace granpress::io {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 inline constexpr const char* checkpoint_file_name = "checkpoint.bin";
 
 struct DemCheckpoint {

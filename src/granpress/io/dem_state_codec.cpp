@@ -12,9 +12,10 @@ static_assert(sizeof(dem::ContactHistory) == 80);
 static_assert(sizeof(dem::EngineSettings) == 80);
 static_assert(sizeof(dem::DieWalls) == 40);
 static_assert(sizeof(dem::Particles) == 8 * 24);
-static_assert(sizeof(dem::PairContacts) == 11 * 24);
+static_assert(sizeof(dem::PairContacts) == 8 * 24);
+static_assert(sizeof(dem::PairForces) == 80);
 static_assert(sizeof(dem::WallContacts) == 3 * 24);
-static_assert(sizeof(dem::SimulationState) == 80 + 40 + 8 * 24 + 11 * 24 + 3 * 3 * 24 + 2 * 24 + 3 * 8 + 5 * 8);
+static_assert(sizeof(dem::SimulationState) == 80 + 40 + 8 * 24 + 8 * 24 + 3 * 3 * 24 + 2 * 24 + 3 * 8 + 5 * 8);
 
 void put_regimes(ByteWriter& w, const std::vector<contact::Regime>& v) {
     put_seq(w, v, [](ByteWriter& o, contact::Regime g) { o.u8(static_cast<std::uint8_t>(g)); });
@@ -44,6 +45,21 @@ dem::ContactHistory get_history(ByteReader& r) {
 }
 void put_histories(ByteWriter& w, const std::vector<dem::ContactHistory>& v) { put_seq(w, v, put_history); }
 void get_histories(ByteReader& r, std::vector<dem::ContactHistory>& v) { get_seq(r, v, 80, get_history); }
+
+void put_pair_forces(ByteWriter& w, const dem::PairForces& f) {
+    put_vec3(w, f.on_first);
+    put_vec3(w, f.torque_on_first);
+    put_vec3(w, f.torque_on_second);
+    w.f64(f.bound_stiffness);
+}
+dem::PairForces get_pair_forces(ByteReader& r) {
+    dem::PairForces f;
+    f.on_first = get_vec3(r);
+    f.torque_on_first = get_vec3(r);
+    f.torque_on_second = get_vec3(r);
+    f.bound_stiffness = r.f64();
+    return f;
+}
 
 // ---- engine ----
 void put_settings(ByteWriter& w, const dem::EngineSettings& s) {
@@ -82,8 +98,8 @@ void put_pairs(ByteWriter& w, const dem::PairContacts& c) {
     put_indices(w, c.first);
     put_indices(w, c.second);
     put_histories(w, c.history);
-    for (const auto* v : {&c.force_on_first, &c.torque_on_first, &c.torque_on_second}) put_vec3s(w, *v);
-    for (const auto* v : {&c.normal_force, &c.bound_stiffness}) put_doubles(w, *v);
+    put_seq(w, c.forces, put_pair_forces);
+    put_doubles(w, c.normal_force);
     put_regimes(w, c.regime);
     put_indices(w, c.particle_offset);
     put_indices(w, c.particle_entry);
@@ -92,8 +108,8 @@ void get_pairs(ByteReader& r, dem::PairContacts& c) {
     get_indices(r, c.first);
     get_indices(r, c.second);
     get_histories(r, c.history);
-    for (auto* v : {&c.force_on_first, &c.torque_on_first, &c.torque_on_second}) get_vec3s(r, *v);
-    for (auto* v : {&c.normal_force, &c.bound_stiffness}) get_doubles(r, *v);
+    get_seq(r, c.forces, 80, get_pair_forces);
+    get_doubles(r, c.normal_force);
     get_regimes(r, c.regime);
     get_indices(r, c.particle_offset);
     get_indices(r, c.particle_entry);
@@ -132,8 +148,8 @@ void check_consistent(const ByteReader& r, const dem::SimulationState& s) {
     const std::size_t m = c.first.size();
     same(c.second.size(), m, "the pair store's second particles");
     same(c.history.size(), m, "the pair store's histories");
-    for (const auto* v : {&c.force_on_first, &c.torque_on_first, &c.torque_on_second}) same(v->size(), m, "a pair array");
-    for (const auto* v : {&c.normal_force, &c.bound_stiffness}) same(v->size(), m, "a pair array");
+    same(c.forces.size(), m, "the pair forces");
+    same(c.normal_force.size(), m, "the pair normal forces");
     same(c.regime.size(), m, "the pair regimes");
     same(c.particle_offset.size(), n + 1, "the per-particle offsets");
     same(c.particle_entry.size(), 2 * m, "the per-particle contact lists");
