@@ -163,8 +163,8 @@ TEST_CASE("The energy dissipated in a load-unload loop equals the analytical loo
             const double de = law.max_plastic_overlap;
             if (!(de > 1.5 * law.yield_overlap) || 1.5 * de >= r) continue;
             const double Fm_e = load_to(law, de).force;
-            const double analytic = loading_work(law, de) - 0.4 * Fm_e * (de - law.cap_branch.plastic_overlap);
-            const auto loop = walk_overlap_path(law, {0.0, law.yield_overlap, de, 1.5 * de, law.cap_branch.plastic_overlap, 0.0},
+            const double analytic = loading_work(law, de) - 0.4 * Fm_e * (de - cap_branch(law).plastic_overlap);
+            const auto loop = walk_overlap_path(law, {0.0, law.yield_overlap, de, 1.5 * de, cap_branch(law).plastic_overlap, 0.0},
                                           20000);
             REQUIRE_THAT(path_work(loop), WithinRel(analytic, 2e-6));
         }

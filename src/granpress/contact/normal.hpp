@@ -45,7 +45,6 @@ struct NormalLaw {
     double yield_force = 0.0;        // Fy
     double plastic_stiffness = 0.0;  // π Py R*, slope of the plastic line
     double max_plastic_overlap = std::numeric_limits<double>::infinity();  // δe (∞: no cap)
-    UnloadingBranch cap_branch;      // the branch evaluated at δe
 };
 
 struct NormalState {
@@ -75,14 +74,18 @@ inline NormalLaw make_normal_law(const PairProperties& pair, NormalModel model) 
     law.yield_overlap = ratio * ratio * pair.effective_radius;  // seed eq. 2
     law.yield_force = law.hertz_coefficient * law.yield_overlap * std::sqrt(law.yield_overlap);
     law.plastic_stiffness = std::numbers::pi * pair.yield_pressure * pair.effective_radius;  // seed eq. 3
-    if (model == NormalModel::thornton_ning_capped && pair.max_plastic_overlap > law.yield_overlap) {
-        law.max_plastic_overlap = pair.max_plastic_overlap;
-        law.cap_branch = unloading_branch(law, law.max_plastic_overlap);
-    } else if (model == NormalModel::thornton_ning_capped) {
-        law.max_plastic_overlap = law.yield_overlap;  // δe = δy: plain Hertz (DESIGN 1.3)
-        law.cap_branch = {law.effective_radius, 0.0};
-    }
+    if (model == NormalModel::thornton_ning_capped)  // δe ≤ δy: δe = δy, plain Hertz (DESIGN 1.3)
+        law.max_plastic_overlap =
+            pair.max_plastic_overlap > law.yield_overlap ? pair.max_plastic_overlap : law.yield_overlap;
     return law;
+}
+
+// The branch evaluated at δe, on which a contact loads past the cap (seed §2.2); with δe = δy the
+// Hertz branch itself. Made where it is needed, not by make_normal_law: the DEM engine makes a law
+// per contact and step, and only a contact loading past δe uses it (three divisions and a root).
+inline UnloadingBranch cap_branch(const NormalLaw& law) {
+    if (law.max_plastic_overlap > law.yield_overlap) return unloading_branch(law, law.max_plastic_overlap);
+    return {law.effective_radius, 0.0};
 }
 
 namespace detail {
@@ -96,7 +99,10 @@ inline NormalState on_branch(const NormalLaw& law, const UnloadingBranch& b, dou
 }
 }  // namespace detail
 
-inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const NormalHistory& history) {
+namespace detail {
+// `cap()` gives cap_branch(law): made on the way past δe only, or kept by the caller.
+template <class CapBranch>
+inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const NormalHistory& history, CapBranch&& cap) {
     NormalHistory h = history;
     if (overlap > h.max_overlap) {  // virgin loading, or reloading past δm
         h.max_overlap = overlap;
@@ -110,7 +116,7 @@ inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const N
             return {law.yield_force + law.plastic_stiffness * (overlap - law.yield_overlap),
                     law.plastic_stiffness, std::sqrt(law.effective_radius * overlap), Regime::plastic, h};
         }
-        h.branch = law.cap_branch;  // past δe: the unloading law of δe for loading too (seed §2.2)
+        h.branch = cap();  // past δe: the unloading law of δe for loading too (seed §2.2)
         return detail::on_branch(law, h.branch, overlap, Regime::capped, h);
     }
     if (overlap <= 0.0 && h.max_overlap <= law.yield_overlap) return {0.0, 0.0, 0.0, Regime::separated, h};
@@ -121,6 +127,17 @@ inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const N
     }
     const Regime regime = h.max_overlap >= law.max_plastic_overlap ? Regime::capped : Regime::unloading;
     return detail::on_branch(law, h.branch, overlap, regime, h);
+}
+}  // namespace detail
+
+inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const NormalHistory& history) {
+    return detail::evaluate_normal(law, overlap, history, [&law] { return cap_branch(law); });
+}
+// The same doubles, with cap_branch(law) made once by the caller (the medium's pair types keep it:
+// they evaluate one law at every cohort and node).
+inline NormalState evaluate_normal(const NormalLaw& law, const UnloadingBranch& cap, double overlap,
+                                   const NormalHistory& history) {
+    return detail::evaluate_normal(law, overlap, history, [&cap] { return cap; });
 }
 
 // The force of the point that evaluate_normal returned (its overlap, updated history and regime),

@@ -72,7 +72,7 @@ ImpactTheory impact_theory(const contact::PairProperties& pair, NormalModel mode
     // energy balance gives δm, and the rebound recovers (2/5) F(δm)(δm − δp,e).
     out.capped = true;
     const double de = law.max_plastic_overlap;
-    const contact::UnloadingBranch cap = law.cap_branch;
+    const contact::UnloadingBranch cap = contact::cap_branch(law);
     const double work_to_cap = 0.4 * Fy * dy + Fy * (de - dy) + 0.5 * kp * (de - dy) * (de - dy);
     const double cc = (4.0 / 3.0) * E * std::sqrt(cap.unloading_radius);
     const double s_e = de - cap.plastic_overlap;

@@ -36,7 +36,7 @@ inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, c
     p.sin_theta = current_sine(c, s);
     p.overlap_rate = -r * stretch_factor_rate(stretch, c, s);
     p.slip_rate = r * c * p.sin_theta;
-    p.normal = contact::evaluate_normal(pair.law.normal, p.overlap, history);  // the shared law
+    p.normal = contact::evaluate_normal(pair.law.normal, pair.cap_branch, p.overlap, history);  // the shared law
     p.tangential_stiffness = contact::tangential_stiffness(pair.law.tangential, p.normal.contact_radius);
     return p;
 }

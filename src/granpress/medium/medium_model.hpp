@@ -20,6 +20,7 @@ struct PairType {
     double contact_distance = 0.0;  // Ra + Rb: centre distance at first touch
     double share = 1.0;
     contact::ContactLaw law;
+    contact::UnloadingBranch cap_branch;   // contact::cap_branch(law.normal), made once
     double elastic_stiffness_ratio = 0.0;  // kn/kt on any Hertz-type branch: 2E*a / ((16/3)G*a)
     double limit_per_stiffness = 0.0;      // (Fn/kt)/(δ − δp) on a Hertz-type branch: E*/(4G*)
 };

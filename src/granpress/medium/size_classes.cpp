@@ -48,6 +48,7 @@ PairType pair_type(const Formulation& formulation, NormalModel model, int compon
     const Material& b = formulation.components[static_cast<std::size_t>(component_b)].material;
     const auto pair = contact::particle_pair(a, p.radius_a, b, p.radius_b);
     p.law = contact::make_contact_law(pair, model, a.rolling);
+    p.cap_branch = contact::cap_branch(p.law.normal);
     // On every Hertz-type branch (elastic, unloading, capped) kn = 2E*a and kt = (16/3)G*a.
     p.elastic_stiffness_ratio = 2.0 * pair.effective_modulus / p.law.tangential.stiffness_per_radius;
     // Fn/kt = (2/3)(kn/kt)(δ − δp) on those branches (seed eqs. 4 and 6).

@@ -119,9 +119,11 @@ inline double loading_stick_increment(const CohortGeometry& g, const contact::No
         total += detail::stick_piece(g, stiffness_per_radius, law.effective_radius, 0.0, at, upto, panels, evaluations);
         at = upto;
     }
-    if (at < to)
-        total += detail::stick_piece(g, stiffness_per_radius, law.cap_branch.unloading_radius,
-                                     law.cap_branch.plastic_overlap, at, to, panels, evaluations);
+    if (at < to) {
+        const contact::UnloadingBranch cap = contact::cap_branch(law);
+        total += detail::stick_piece(g, stiffness_per_radius, cap.unloading_radius, cap.plastic_overlap, at, to, panels,
+                                     evaluations);
+    }
     return total;
 }
 
