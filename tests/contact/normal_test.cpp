@@ -189,9 +189,11 @@ TEST_CASE("A cap at the yield overlap is plain Hertz, no cap is the original law
     REQUIRE(load_to(far_cap, 50 * original.yield_overlap).force == load_to(original, 50 * original.yield_overlap).force);
 }
 
-TEST_CASE("normal_force_of gives evaluate_normal's force bit for bit on every branch", "[contact]") {
+TEST_CASE("normal_force_of, and evaluate_normal with a kept cap branch, give evaluate_normal's doubles on every branch",
+          "[contact]") {
     // Random load-unload-reload paths through elastic, plastic, unloading and capped points: the
-    // force from the returned history and regime is the force evaluate_normal returned.
+    // force from the returned history and regime is the force evaluate_normal returned, and the
+    // medium's overload (cap_branch made once) returns the same force and history.
     test::RandomMaterials random;
     long points = 0;
     std::array<long, 5> seen{};
@@ -205,8 +207,15 @@ TEST_CASE("normal_force_of gives evaluate_normal's force bit for bit on every br
             std::vector<double> waypoints{0.0};
             for (int k = 0; k < 6; ++k) waypoints.push_back(random.uniform(-0.2, 1.0) * deep);
             NormalHistory h;
+            const UnloadingBranch cap = cap_branch(law);
             auto visit = [&](double overlap) {
                 const NormalState s = evaluate_normal(law, overlap, h);
+                const NormalState kept = evaluate_normal(law, cap, overlap, h);
+                REQUIRE(kept.force == s.force);
+                REQUIRE(kept.regime == s.regime);
+                REQUIRE(kept.history.max_overlap == s.history.max_overlap);
+                REQUIRE(kept.history.branch.unloading_radius == s.history.branch.unloading_radius);
+                REQUIRE(kept.history.branch.plastic_overlap == s.history.branch.plastic_overlap);
                 h = s.history;
                 REQUIRE(normal_force_of(law, overlap, s.history, s.regime) == s.force);
                 ++seen[static_cast<std::size_t>(s.regime)];

@@ -97,9 +97,7 @@ inline NormalState on_branch(const NormalLaw& law, const UnloadingBranch& b, dou
     const double stiffness = 2.0 * law.effective_modulus * a;
     return {(2.0 / 3.0) * stiffness * stretch, stiffness, a, regime, history};  // seed eq. 4
 }
-}  // namespace detail
 
-namespace detail {
 // `cap()` gives cap_branch(law): made on the way past δe only, or kept by the caller.
 template <class CapBranch>
 inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const NormalHistory& history, CapBranch&& cap) {
