@@ -98,7 +98,8 @@ TEST_CASE("loading: the stick increment in w = √(δ − δ0) is at rounding ac
                                     std::pair{0.8, 0.797}, std::pair{0.7, 0.697}, std::pair{0.65, 0.647}}) {
                 const double a = cohort_overlap(g, from), b = cohort_overlap(g, to);
                 long evaluations = 0;
-                const double quadrature = loading_stick_increment(g, law, h, pair.law.tangential.stiffness_per_radius, a, b,
+                const double quadrature = loading_stick_increment(g, law, pair.cap_branch, h,
+                                                                  pair.law.tangential.stiffness_per_radius, a, b,
                                                                   stick_panels(to - from), evaluations);
                 const double exact = adaptive({&pair, &c, h, true}, from, to, {touch, rejoin, cap});
                 if (exact == 0.0) {

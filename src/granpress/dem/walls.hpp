@@ -59,20 +59,15 @@ inline WallGeometry wall_geometry(const DieWalls& walls, Wall w, const Vec3& x, 
     return {};
 }
 
-// True only where wall_geometry(walls, w, x, radius).overlap ≤ 0 for certain, without its square
-// root and divisions: the die test compares squares with a margin of 1e-9 relative (far above their
-// rounding), the punches' is wall_geometry's own overlap. Most spheres of a bed are inside, so the
-// engine skips them with this (the decisions, and so the results, are bitwise those of wall_geometry).
+// True only where wall_geometry(walls, w, x, radius).overlap ≤ 0 for certain, without the die's
+// square root and divisions: there it compares squares with a margin of 1e-9 relative (far above
+// their rounding); for a punch it is wall_geometry's own overlap, which costs nothing. Most spheres
+// of a bed are inside, so the engine skips them with this (the decisions, and so the results, are
+// bitwise those of wall_geometry).
 inline bool clearly_apart(const DieWalls& walls, Wall w, const Vec3& x, double radius) {
-    switch (w) {
-    case Wall::die: {
-        const double inner = walls.die_radius - radius;
-        return inner > 0.0 && x.x * x.x + x.y * x.y < (1.0 - 1e-9) * inner * inner;
-    }
-    case Wall::lower_punch: return walls.lower_z + radius - x.z <= 0.0;
-    case Wall::upper_punch: return x.z + radius - walls.upper_z <= 0.0;
-    }
-    return false;
+    if (w != Wall::die) return wall_geometry(walls, w, x, radius).overlap <= 0.0;
+    const double inner = walls.die_radius - radius;
+    return inner > 0.0 && x.x * x.x + x.y * x.y < (1.0 - 1e-9) * inner * inner;
 }
 
 }  // namespace granpress::dem

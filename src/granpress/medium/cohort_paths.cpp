@@ -87,9 +87,11 @@ bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const { return
 
 double CohortPaths::loading_increment(std::size_t k, double from, double to) const {
     const CohortGeometry& g = geometry_[k];
-    const contact::ContactLaw& law = terms_[k].pair->law;
-    return loading_stick_increment(g, law.normal, problem_.history(k), law.tangential.stiffness_per_radius,
-                                   cohort_overlap(g, from), cohort_overlap(g, to), stick_panels(to - from), evaluations_);
+    const PairType& pair = *terms_[k].pair;
+    const contact::ContactLaw& law = pair.law;
+    return loading_stick_increment(g, law.normal, pair.cap_branch, problem_.history(k),
+                                   law.tangential.stiffness_per_radius, cohort_overlap(g, from), cohort_overlap(g, to),
+                                   stick_panels(to - from), evaluations_);
 }
 
 double CohortPaths::unloading_decrement(std::size_t k, double from, double to) const {

@@ -99,9 +99,11 @@ inline int stick_panels(double stretch_span) { return 1 + static_cast<int>(std::
 
 // Loading stick increment T(δb) − T(δa) = ∫ kt tan θ dδ for δa ≤ δb, along the branches the shared
 // normal law takes from `history` (the history at the phase start): the unloading branch of δm up to
-// δm (reloading), the plastic line (a = √(R*δ), as the elastic branch) up to δe, the cap branch beyond.
+// δm (reloading), the plastic line (a = √(R*δ), as the elastic branch) up to δe, the cap branch beyond
+// (`cap` = contact::cap_branch(law), which the pair type keeps).
 inline double loading_stick_increment(const CohortGeometry& g, const contact::NormalLaw& law,
-                                      const contact::NormalHistory& history, double stiffness_per_radius,
+                                      const contact::UnloadingBranch& cap, const contact::NormalHistory& history,
+                                      double stiffness_per_radius,
                                       double from, double to, int panels, long& evaluations) {
     double total = 0.0, at = from;
     if (history.max_overlap > law.yield_overlap) {
@@ -119,11 +121,9 @@ inline double loading_stick_increment(const CohortGeometry& g, const contact::No
         total += detail::stick_piece(g, stiffness_per_radius, law.effective_radius, 0.0, at, upto, panels, evaluations);
         at = upto;
     }
-    if (at < to) {
-        const contact::UnloadingBranch cap = contact::cap_branch(law);
+    if (at < to)
         total += detail::stick_piece(g, stiffness_per_radius, cap.unloading_radius, cap.plastic_overlap, at, to, panels,
                                      evaluations);
-    }
     return total;
 }
 
