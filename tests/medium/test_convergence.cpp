@@ -1,5 +1,5 @@
 // Node counts proven by doubling (DESIGN 1.6 quadrature): the integrand has kinks in c at every
-// cohort's yield and cap, so plain Gauss–Legendre converges at about first order; the default
+// cohort's yield and cap, so plain Gauss–Legendre converges at about second order; the default
 // resolution must change the pressure by < 0.5 % when both node counts double (issue 3).
 #include <catch2/catch.hpp>
 
@@ -49,10 +49,13 @@ Material sieve_fraction(double friction) {
 TEST_CASE("node doubling changes the pressure by < 0.5 % at the default resolution (3 size classes)",
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
-    s.size_classes = 3;  // the scenario cards' resolution: 32 orientation × 16 gap nodes
+    s.size_classes = 3;  // the defaults and the scenario cards' resolution: 32 orientation × 8 gap nodes
+    s.orientation_nodes = MediumSettings{}.orientation_nodes;
+    s.gap_nodes = MediumSettings{}.gap_nodes;
     REQUIRE(s.orientation_nodes == 32);
-    REQUIRE(s.gap_nodes == 16);
+    REQUIRE(s.gap_nodes == 8);
     double recovery = 0.0;
+    // Measured 0.37 % (0.35 % with 16 gap nodes and births equally spaced in D).
     CHECK(doubling_change(sieve_fraction(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }
@@ -60,11 +63,11 @@ TEST_CASE("node doubling changes the pressure by < 0.5 % at the default resoluti
 TEST_CASE("monodisperse beds need 48 orientation nodes for < 0.5 % (the cap kink is sharper)",
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
+    s.gap_nodes = MediumSettings{}.gap_nodes;
     double recovery = 0.0;
-    // 32 → 64 changes it by about 0.55–0.6 % (measured): not enough, so monodisperse runs use 48.
+    // 32 → 64 changes it by about 0.52 % (measured): not enough, so monodisperse runs use 48 (0.33 %).
     CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) > 5e-3);
     s.orientation_nodes = 48;
-    s.gap_nodes = 24;
     CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }
@@ -81,6 +84,7 @@ TEST_CASE("node doubling with friction at the cards' full resolution (births, 3 
           "[medium][convergence][slow]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
     s.size_classes = 3;
+    s.gap_nodes = MediumSettings{}.gap_nodes;
     double recovery = 0.0;
     CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::odeint, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
@@ -90,9 +94,41 @@ TEST_CASE("node doubling with friction at the cards' full resolution, cohort-wis
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
     s.size_classes = 3;
+    s.gap_nodes = MediumSettings{}.gap_nodes;
     double recovery = 0.0;
     CHECK(doubling_change(sieve_fraction(0.5), s, IntegratorKind::cohortwise, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
+}
+
+TEST_CASE("birth nodes: the young bed's pressure converges at second order in the gap nodes", "[medium][convergence]") {
+    // Hertz contacts (smooth in c, so 64 orientation nodes are exact here): the error left is the birth
+    // quadrature's, largest just above D0, where the front (D − Db)^{3/2} crosses a cell that holds a
+    // large share of the young bed's births. Births equally spaced in D gave a first-order error there
+    // (measured 1.8 % at 8 nodes, 0.83 % at 16); cells narrowing as √(Db − D0) give 0.20 % and 0.043 %.
+    MediumSettings s = test_settings(NormalModel::hertz, 12.0);
+    s.orientation_nodes = 64;
+    CurveRequest r;
+    r.target_density = 0.9;
+    r.unload = false;
+    r.points = 60;
+    auto curve = [&](int gaps) {
+        s.gap_nodes = gaps;
+        return run_curve(build_medium_model(test_material(0.0), s), r, IntegratorKind::algebraic);
+    };
+    const Curve reference = curve(256);
+    auto error = [&](int gaps) {
+        const Curve a = curve(gaps);
+        REQUIRE(a.points.size() == reference.points.size());
+        double worst = 0.0;
+        for (std::size_t k = 0; k < a.points.size(); ++k)
+            if (reference.points[k].axial_pressure > 0.01 * reference.peak_pressure)
+                worst = std::max(worst, std::abs(a.points[k].axial_pressure / reference.points[k].axial_pressure - 1.0));
+        return worst;
+    };
+    const double eight = error(8), sixteen = error(16);
+    INFO("8 gap nodes: " << eight << ", 16: " << sixteen);
+    CHECK(sixteen < 1e-3);
+    CHECK(eight > 3.5 * sixteen);  // second order gives 4; the equal cells gave 2.2
 }
 
 namespace {

@@ -53,10 +53,16 @@ std::vector<GapNode> closure_nodes(const MediumSettings& s) {
     if (c.kind == ClosureKind::linear) {
         out.push_back({c.initial_coordination, 0.0, 0.0});
         if (c.coordination_slope > 0.0) {
-            // Births uniform in D at rate k (DESIGN 1.6), by the midpoint rule in the birth density.
-            const double width = (c.birth_density_limit - s.initial_density) / s.gap_nodes;
-            for (int j = 0; j < s.gap_nodes; ++j)
-                out.push_back({c.coordination_slope * width, 0.0, s.initial_density + (j + 0.5) * width});
+            // Births uniform in D at rate k (DESIGN 1.6), by the midpoint rule in u = √((Db − D0)/(Dlim − D0)).
+            // A contact born at Db carries ~ (D − Db)^{3/2}, and its cell's error is largest while the
+            // birth front crosses it; relative to the young bed's pressure ~ (D − D0)^{3/2} that error
+            // goes as (cell width)/(D − D0). Equal cells in D leave ~1 % at D − D0 ≈ one cell (16
+            // nodes); cells narrowing as √(Db − D0) towards D0 keep it second order (measured 0.14 %).
+            const double range = c.birth_density_limit - s.initial_density, du = 1.0 / s.gap_nodes;
+            for (int j = 0; j < s.gap_nodes; ++j) {
+                const double u = (j + 0.5) * du;  // Σ 2u du = 1: the weights hold all k (Dlim − D0) births
+                out.push_back({c.coordination_slope * range * 2.0 * u * du, 0.0, s.initial_density + range * u * u});
+            }
         }
         return out;
     }
