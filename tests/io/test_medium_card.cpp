@@ -14,7 +14,7 @@ const char* head = "[die]\ndiameter = \"10 mm\"\nparticle_count = 5000\n[protoco
 TEST_CASE("[medium] keys fill the settings, absent keys keep the defaults", "[io][medium]") {
     const auto card = io::read_scenario_card(io::parse_card(
         std::string(head) + "[medium]\ninitial_density = 0.62\nclosure = \"neighbour-shell\"\ninitial_coordination = 5.5\n"
-                            "neighbour_shell_amplitude = 14.0\nneighbour_shell_exponent = 0.6\norientation_nodes = 24\n",
+                            "neighbour_shell_amplitude = 14.0\nneighbour_shell_exponent = 0.6\norientation_nodes = 20\n",
         "card.toml"));
     REQUIRE(card.medium);
     medium::MediumSettings s;
@@ -24,7 +24,7 @@ TEST_CASE("[medium] keys fill the settings, absent keys keep the defaults", "[io
     CHECK(s.closure.initial_coordination == 5.5);
     CHECK(s.closure.shell_amplitude == 14.0);
     CHECK(s.closure.shell_exponent == 0.6);
-    CHECK(s.orientation_nodes == 24);
+    CHECK(s.orientation_nodes == 20);
     CHECK(s.gap_nodes == medium::MediumSettings{}.gap_nodes);
 }
 

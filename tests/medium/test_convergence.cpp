@@ -49,25 +49,26 @@ Material sieve_fraction(double friction) {
 TEST_CASE("node doubling changes the pressure by < 0.5 % at the default resolution (3 size classes)",
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
-    s.size_classes = 3;  // the defaults and the scenario cards' resolution: 32 orientation × 8 gap nodes
+    s.size_classes = 3;  // the defaults and the scenario cards' resolution: 24 orientation × 8 gap nodes
     s.orientation_nodes = MediumSettings{}.orientation_nodes;
     s.gap_nodes = MediumSettings{}.gap_nodes;
-    REQUIRE(s.orientation_nodes == 32);
+    REQUIRE(s.orientation_nodes == 24);
     REQUIRE(s.gap_nodes == 8);
     double recovery = 0.0;
-    // Measured 0.37 % (0.35 % with 16 gap nodes and births equally spaced in D).
+    // Measured 0.33 % (0.35 % with 32 nodes plain in c and 16 gap nodes equally spaced in D).
     CHECK(doubling_change(sieve_fraction(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }
 
-TEST_CASE("monodisperse beds need 48 orientation nodes for < 0.5 % (the cap kink is sharper)",
+TEST_CASE("monodisperse beds need 40 orientation nodes for < 0.5 % (the cap kink is sharper)",
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
+    s.orientation_nodes = MediumSettings{}.orientation_nodes;
     s.gap_nodes = MediumSettings{}.gap_nodes;
     double recovery = 0.0;
-    // 32 → 64 changes it by about 0.52 % (measured): not enough, so monodisperse runs use 48 (0.33 %).
+    // The default 24 → 48 changes it by about 0.9 % (measured): not enough, so monodisperse runs use 40 (0.34 %).
     CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) > 5e-3);
-    s.orientation_nodes = 48;
+    s.orientation_nodes = 40;
     CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }

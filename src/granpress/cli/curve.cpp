@@ -34,9 +34,9 @@ medium::MediumSettings settings_from(const CurveOptions& o, const std::optional<
     if (scenario && scenario->medium) io::read_medium_card(*scenario->medium, s);
     if (!o.closure_file.empty()) io::read_closure_file(o.closure_file, s);  // e.g. of `compare --calibrate`
     // A monodisperse bed has one sharp cap kink in cos θ0 instead of one per size pair: 32 nodes
-    // change the pressure by ~0.52 % on doubling, 48 by ~0.33 % (tests/medium/test_convergence.cpp).
+    // change the pressure by ~0.5 % on doubling, 40 by ~0.34 % (tests/medium/test_convergence.cpp).
     const bool card_nodes = scenario && scenario->medium && scenario->medium->has("orientation_nodes");
-    if (!o.radius.empty() && !o.orientation_nodes && !card_nodes) s.orientation_nodes = std::max(s.orientation_nodes, 48);
+    if (!o.radius.empty() && !o.orientation_nodes && !card_nodes) s.orientation_nodes = std::max(s.orientation_nodes, 40);
     if (!o.closure.empty())
         s.closure.kind = o.closure == "linear" ? medium::ClosureKind::linear : medium::ClosureKind::neighbour_shell;
     if (o.initial_density) s.initial_density = *o.initial_density;

@@ -130,7 +130,17 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
     m.particles_per_solid_volume = 1.0 / m.mean_particle_volume;
 
     std::vector<double> c, wc;
-    gauss_legendre(settings.orientation_nodes, 0.0, 1.0, c, wc);  // ⟨·⟩ over c uniform on [0, 1]
+    // ⟨·⟩ over c uniform on [0, 1], by Gauss–Legendre nodes in u with c = 1 − (1 − u)². The axial stress
+    // comes mostly from near-axial contacts (at small strain its integrand grows as c⁵), and there the
+    // yield and cap kinks sweep first: the map scales the node density by 1/(2√(1 − c)), half near c = 0,
+    // ever more towards c = 1 (measured: 24 nodes do what 32 plain ones did). Its Jacobian 2(1 − u) is a
+    // polynomial, so smooth integrands (Hertz) keep converging exponentially, and ∫ dc = 1 exactly.
+    gauss_legendre(settings.orientation_nodes, 0.0, 1.0, c, wc);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        const double v = 1.0 - c[k];
+        c[k] = 1.0 - v * v;
+        wc[k] *= 2.0 * v;
+    }
     const auto gaps = closure_nodes(m.settings);
     // Per cohort: the cohort, its normal history, its state in the integrators (CVODE keeps a
     // dozen vectors of the state size, Odeint's dense Dormand–Prince as many), its two root
