@@ -57,9 +57,10 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::size_t failed = 0;
     for (const auto& r : results) failed += r.status != "ok";
-    std::printf("screened %zu formulations (%s, %s, monodisperse, 32x16 cohorts) on %d thread(s): %.3f s, "
-                "%.1f formulations/s, %.3f ms each per thread; %zu failed\n",
-                rows, integrator.c_str(), friction ? "with friction" : "frictionless", threads, seconds,
+    std::printf("screened %zu formulations (%s, %s, monodisperse, %d orientation x (1 + %d) gap nodes) on %d "
+                "thread(s): %.3f s, %.1f formulations/s, %.3f ms each per thread; %zu failed\n",
+                rows, integrator.c_str(), friction ? "with friction" : "frictionless",
+                medium::orientation_nodes_for(setup.settings, 1), setup.settings.gap_nodes, threads, seconds,
                 static_cast<double>(rows) / seconds, 1e3 * seconds * threads / static_cast<double>(rows), failed);
     if (failed) std::printf("first failure: %s\n", [&] {
         for (const auto& r : results) if (r.status != "ok") return r.status.c_str();

@@ -50,7 +50,7 @@ TEST_CASE("node doubling changes the pressure by < 0.5 % at the default resoluti
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
     s.size_classes = 3;  // the defaults and the scenario cards' resolution: 24 orientation × 8 gap nodes
-    s.orientation_nodes = MediumSettings{}.orientation_nodes;
+    s.orientation_nodes = orientation_nodes_for(MediumSettings{}, 9);  // automatic, 9 size pair types
     s.gap_nodes = MediumSettings{}.gap_nodes;
     REQUIRE(s.orientation_nodes == 24);
     REQUIRE(s.gap_nodes == 8);
@@ -63,12 +63,14 @@ TEST_CASE("node doubling changes the pressure by < 0.5 % at the default resoluti
 TEST_CASE("monodisperse beds need 40 orientation nodes for < 0.5 % (the cap kink is sharper)",
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
-    s.orientation_nodes = MediumSettings{}.orientation_nodes;
     s.gap_nodes = MediumSettings{}.gap_nodes;
     double recovery = 0.0;
-    // The default 24 → 48 changes it by about 0.9 % (measured): not enough, so monodisperse runs use 40 (0.34 %).
+    // 24 → 48, the size distributions' count, changes it by about 0.9 % (measured): not enough, so the
+    // automatic count of a bed of one size is 40 (0.34 %).
+    s.orientation_nodes = 24;
     CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) > 5e-3);
-    s.orientation_nodes = 40;
+    s.orientation_nodes = orientation_nodes_for(MediumSettings{}, 1);
+    REQUIRE(s.orientation_nodes == 40);
     CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }

@@ -33,10 +33,6 @@ medium::MediumSettings settings_from(const CurveOptions& o, const std::optional<
     medium::MediumSettings s;
     if (scenario && scenario->medium) io::read_medium_card(*scenario->medium, s);
     if (!o.closure_file.empty()) io::read_closure_file(o.closure_file, s);  // e.g. of `compare --calibrate`
-    // A monodisperse bed has one sharp cap kink in cos θ0 instead of one per size pair: 32 nodes
-    // change the pressure by ~0.5 % on doubling, 40 by ~0.34 % (tests/medium/test_convergence.cpp).
-    const bool card_nodes = scenario && scenario->medium && scenario->medium->has("orientation_nodes");
-    if (!o.radius.empty() && !o.orientation_nodes && !card_nodes) s.orientation_nodes = std::max(s.orientation_nodes, 40);
     if (!o.closure.empty())
         s.closure.kind = o.closure == "linear" ? medium::ClosureKind::linear : medium::ClosureKind::neighbour_shell;
     if (o.initial_density) s.initial_density = *o.initial_density;
@@ -90,11 +86,13 @@ void run(const CurveOptions& o) {
     std::vector<medium::Curve> curves;
     std::vector<double> solve_seconds;
     std::vector<std::size_t> cohorts;
+    int orientation_nodes = 0;  // as the model resolved them (0 in the settings: automatic)
     nlohmann::json die_json = nullptr;
     for (const std::string& name : model_names) {
         medium::MediumSettings s = base;
         s.model = normal_model_flag(name);
         const medium::MediumModel model = medium::build_medium_model(material, s);
+        orientation_nodes = model.settings.orientation_nodes;
         if (scenario && scenario->die.diameter > 0.0) {
             io::check_cap_against_yield(material, o.scenario, scenario->die.diameter);
             request.die = medium::die_column(scenario->die, scenario->fill, material.wall_friction, s.initial_density,
@@ -152,7 +150,7 @@ void run(const CurveOptions& o) {
         {"initial_density", base.initial_density},
         {"initial_coordination", base.closure.initial_coordination},
         {"coordination_slope", base.closure.coordination_slope},
-        {"orientation_nodes", base.orientation_nodes},
+        {"orientation_nodes", orientation_nodes},
         {"gap_nodes", base.gap_nodes},
         {"size_classes", o.radius.empty() ? base.size_classes : 1},
         {"radius_m", o.radius.empty() ? nlohmann::json(nullptr) : nlohmann::json(0.5 * material.size.diameter)},
@@ -250,7 +248,7 @@ void add_curve(CLI::App& app) {
     sub->add_option("--initial-coordination", o->initial_coordination, "Z0")->check(CLI::Range(0.1, 14.0));
     sub->add_option("--coordination-slope", o->coordination_slope, "k = dZ/dD of the linear closure")
         ->check(CLI::Range(0.0, 100.0));
-    sub->add_option("--orientation-nodes", o->orientation_nodes, "Gauss–Legendre nodes in cos θ0")->check(CLI::Range(2, 1024));
+    sub->add_option("--orientation-nodes", o->orientation_nodes, "Gauss–Legendre nodes in u, cos θ0 = 1 − (1 − u)² (default: 24, or 40 for one size)")->check(CLI::Range(2, 1024));
     sub->add_option("--gap-nodes", o->gap_nodes, "birth / gap nodes of the closure")->check(CLI::Range(1, 1024));
     sub->add_option("--size-classes", o->size_classes, "Gauss nodes per contact end's size (n² pair types per component with sieve limits)")->check(CLI::Range(1, 64));
     sub->add_option("--out", o->out, "CSV of the curve");

@@ -86,8 +86,8 @@ std::vector<GapNode> closure_nodes(const MediumSettings& s) {
 }
 
 void check(const MediumSettings& s) {
-    if (s.orientation_nodes < 2 || s.orientation_nodes > 1024)
-        throw InputError(fmt::format("orientation_nodes = {} is outside [2, 1024]", s.orientation_nodes));
+    if (s.orientation_nodes != 0 && (s.orientation_nodes < 2 || s.orientation_nodes > 1024))
+        throw InputError(fmt::format("orientation_nodes = {} is outside [2, 1024] (or 0: automatic)", s.orientation_nodes));
     if (s.gap_nodes < 1 || s.gap_nodes > 1024)
         throw InputError(fmt::format("gap_nodes = {} is outside [1, 1024]", s.gap_nodes));
     if (!(s.initial_density > 0.0 && s.initial_density < 1.0))
@@ -126,6 +126,7 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
     if (settings.closure.kind == ClosureKind::neighbour_shell && !settings.closure.table_count.empty())
         m.settings.closure.initial_coordination = settings.closure.table_count.front();
     m.pairs = make_pair_types(formulation, settings.model, settings.size_classes);
+    m.settings.orientation_nodes = orientation_nodes_for(settings, m.pairs.size());
     m.mean_particle_volume = mean_particle_volume(formulation);
     m.particles_per_solid_volume = 1.0 / m.mean_particle_volume;
 
@@ -135,7 +136,7 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
     // yield and cap kinks sweep first: the map scales the node density by 1/(2√(1 − c)), half near c = 0,
     // ever more towards c = 1 (measured: 24 nodes do what 32 plain ones did). Its Jacobian 2(1 − u) is a
     // polynomial, so smooth integrands (Hertz) keep converging exponentially, and ∫ dc = 1 exactly.
-    gauss_legendre(settings.orientation_nodes, 0.0, 1.0, c, wc);
+    gauss_legendre(m.settings.orientation_nodes, 0.0, 1.0, c, wc);
     for (std::size_t k = 0; k < c.size(); ++k) {
         const double v = 1.0 - c[k];
         c[k] = 1.0 - v * v;

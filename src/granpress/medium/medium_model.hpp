@@ -45,7 +45,14 @@ struct MediumModel {
     double mean_particle_volume = 0.0;
 };
 
+// The orientation nodes of `settings` for a model of `pair_types` size pair types (resolves 0, automatic).
+inline int orientation_nodes_for(const MediumSettings& settings, std::size_t pair_types) {
+    if (settings.orientation_nodes > 0) return settings.orientation_nodes;
+    return pair_types == 1 ? 40 : 24;
+}
+
 // InputError for settings the model cannot represent (node counts, a table that is not monotone…).
+// The model's own settings hold the resolved node counts.
 MediumModel build_medium_model(const Formulation& formulation, const MediumSettings& settings);
 inline MediumModel build_medium_model(const Material& material, const MediumSettings& settings) {
     return build_medium_model(Formulation::single(material), settings);
