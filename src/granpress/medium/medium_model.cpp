@@ -56,8 +56,8 @@ std::vector<GapNode> closure_nodes(const MediumSettings& s) {
             // Births uniform in D at rate k (DESIGN 1.6), by the midpoint rule in u = √((Db − D0)/(Dlim − D0)).
             // A contact born at Db carries ~ (D − Db)^{3/2}, and its cell's error is largest while the
             // birth front crosses it; relative to the young bed's pressure ~ (D − D0)^{3/2} that error
-            // goes as (cell width)/(D − D0). Equal cells in D leave ~1 % at D − D0 ≈ one cell (16
-            // nodes); cells narrowing as √(Db − D0) towards D0 keep it second order (measured 0.14 %).
+            // goes as (cell width)/(D − D0). Equal cells in D left 1.1 % at D − D0 ≈ one cell (16 nodes,
+            // against a 256² reference); cells narrowing as √(Db − D0) keep it second order (0.14 % there).
             const double range = c.birth_density_limit - s.initial_density, du = 1.0 / s.gap_nodes;
             for (int j = 0; j < s.gap_nodes; ++j) {
                 const double u = (j + 0.5) * du;  // Σ 2u du = 1: the weights hold all k (Dlim − D0) births
