@@ -83,9 +83,10 @@ TEST_CASE("node doubling with friction (CVODE), 3 size classes", "[medium][conve
     CHECK(recovery < 5e-3);
 }
 
-// Odeint, cohort by cohort: 2 s at the cards' resolution (it was labelled slow at the former 4896 cohorts).
+// Odeint, cohort by cohort: 2 s at the cards' resolution (it was labelled slow at the former 4896 cohorts);
+// [long]: 17 s under the sanitizers, whose run covers odeint's cohort-by-cohort path with smaller cases.
 TEST_CASE("node doubling with friction at the cards' full resolution (births, 3 size classes)",
-          "[medium][convergence]") {
+          "[medium][convergence][long]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
     s.size_classes = 3;
     s.gap_nodes = MediumSettings{}.gap_nodes;
