@@ -13,6 +13,7 @@
 #include "granpress/io/material_card.hpp"
 #include "granpress/io/medium_card.hpp"
 #include "granpress/io/scenario_card.hpp"
+#include "granpress/medium/medium_model.hpp"
 
 using namespace granpress;
 
@@ -57,10 +58,12 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::size_t failed = 0;
     for (const auto& r : results) failed += r.status != "ok";
+    // The node counts the screen's models used (orientation: automatic unless the card sets it).
+    const medium::MediumSettings resolved = medium::build_medium_model(formulations.front(), setup.settings).settings;
     std::printf("screened %zu formulations (%s, %s, monodisperse, %d orientation x (1 + %d) gap nodes) on %d "
                 "thread(s): %.3f s, %.1f formulations/s, %.3f ms each per thread; %zu failed\n",
                 rows, integrator.c_str(), friction ? "with friction" : "frictionless",
-                medium::orientation_nodes_for(setup.settings, 1), setup.settings.gap_nodes, threads, seconds,
+                resolved.orientation_nodes, resolved.gap_nodes, threads, seconds,
                 static_cast<double>(rows) / seconds, 1e3 * seconds * threads / static_cast<double>(rows), failed);
     if (failed) std::printf("first failure: %s\n", [&] {
         for (const auto& r : results) if (r.status != "ok") return r.status.c_str();

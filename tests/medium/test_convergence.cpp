@@ -14,8 +14,20 @@ using namespace granpress::medium::testing;
 
 namespace {
 
-// Largest relative change of the axial pressure along loading (points above 1 % of the peak; the
-// output grids are identical because the target is a density) and of the unloading end.
+// Largest relative difference of `a`'s axial pressure from `reference`'s along loading, on the points
+// where the reference is above 1 % of its peak (the loading grids are identical: the target is a density).
+double largest_loading_change(const Curve& a, const Curve& reference) {
+    double worst = 0.0;
+    for (std::size_t k = 0; k < std::min(a.points.size(), reference.points.size()); ++k) {
+        const CurvePoint &p = a.points[k], &q = reference.points[k];
+        if (p.phase != Phase::load || q.axial_pressure < 0.01 * reference.peak_pressure) continue;
+        REQUIRE(p.stretch == q.stretch);
+        worst = std::max(worst, std::abs(p.axial_pressure / q.axial_pressure - 1.0));
+    }
+    return worst;
+}
+
+// Largest relative change of the axial pressure along loading and of the unloading end.
 double doubling_change(const Material& m, MediumSettings s, IntegratorKind kind, double& recovery_change) {
     CurveRequest r;
     r.target_density = 0.98;
@@ -25,15 +37,8 @@ double doubling_change(const Material& m, MediumSettings s, IntegratorKind kind,
     s.orientation_nodes *= 2;
     s.gap_nodes *= 2;
     const Curve b = run_curve(build_medium_model(m, s), r, kind);
-    double worst = 0.0;
-    for (std::size_t k = 0; k < std::min(a.points.size(), b.points.size()); ++k) {
-        const CurvePoint &p = a.points[k], &q = b.points[k];
-        if (p.phase != Phase::load || q.axial_pressure < 0.01 * b.peak_pressure) continue;
-        REQUIRE(p.stretch == q.stretch);
-        worst = std::max(worst, std::abs(p.axial_pressure / q.axial_pressure - 1.0));
-    }
     recovery_change = std::abs(a.unload_end_stretch - b.unload_end_stretch) / (b.unload_end_stretch - b.peak_stretch);
-    return worst;
+    return largest_loading_change(a, b);
 }
 
 Material sieve_fraction(double friction) {
@@ -124,11 +129,7 @@ TEST_CASE("birth nodes: the young bed's pressure converges at second order in th
     auto error = [&](int gaps) {
         const Curve a = curve(gaps);
         REQUIRE(a.points.size() == reference.points.size());
-        double worst = 0.0;
-        for (std::size_t k = 0; k < a.points.size(); ++k)
-            if (reference.points[k].axial_pressure > 0.01 * reference.peak_pressure)
-                worst = std::max(worst, std::abs(a.points[k].axial_pressure / reference.points[k].axial_pressure - 1.0));
-        return worst;
+        return largest_loading_change(a, reference);
     };
     const double eight = error(8), sixteen = error(16);
     INFO("8 gap nodes: " << eight << ", 16: " << sixteen);
@@ -150,10 +151,7 @@ double size_node_error(NormalModel law, int nodes) {
     };
     const Curve reference = curve(12), a = curve(nodes);
     REQUIRE(a.points.size() == reference.points.size());
-    double worst = 0.0;
-    for (std::size_t k = 0; k < a.points.size(); ++k)
-        if (a.points[k].phase == Phase::load && reference.points[k].axial_pressure > 0.01 * reference.peak_pressure)
-            worst = std::max(worst, std::abs(a.points[k].axial_pressure / reference.points[k].axial_pressure - 1.0));
+    const double worst = largest_loading_change(a, reference);
     const double recovery = a.unload_end_stretch - a.peak_stretch;
     const double reference_recovery = reference.unload_end_stretch - reference.peak_stretch;
     return std::max(worst, std::abs(recovery / reference_recovery - 1.0));
