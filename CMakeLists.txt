@@ -73,6 +73,10 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/granpress/cli/*.
 add_executable(granpress ${cli_sources})
 target_compile_options(granpress PRIVATE ${granpress_warnings})
 target_link_libraries(granpress PRIVATE granpress_lib CLI11::CLI11)
+# The commands parse arguments and write files; the physics they call is in the library, built
+# optimised. At -O3 their CLI11 and JSON templates took half the build of the project.
+set(granpress_light_optimisation $<$<NOT:$<CONFIG:Debug>>:-O1>)
+target_compile_options(granpress PRIVATE ${granpress_light_optimisation})
 
 # Tests mirror src/: tests/<layer>/*.cpp, one Catch2 executable. Cases tagged [slow] are
 # registered under the ctest label "slow" and left out of the default run (ctest -LE slow).
@@ -82,6 +86,8 @@ list(FILTER test_sources EXCLUDE REGEX "/tests/fuzz/")
 add_executable(granpress_tests ${test_sources})
 target_compile_options(granpress_tests PRIVATE ${granpress_warnings})
 target_link_libraries(granpress_tests PRIVATE granpress_lib Catch2::Catch2)
+# Likewise the tests: their time is spent in the library's kernels, not in their own code.
+target_compile_options(granpress_tests PRIVATE ${granpress_light_optimisation})
 target_compile_definitions(granpress_tests PRIVATE
   GRANPRESS_BINARY="$<TARGET_FILE:granpress>")
 add_dependencies(granpress_tests granpress)

@@ -17,7 +17,6 @@ using namespace granpress;
 using namespace granpress::test;
 
 namespace {
-const std::string material = "--material models/materials/mcc-granules.toml";
 
 bool parses_as_number(const std::string& cell, double& value) {
     if (cell.empty()) return false;

@@ -6,10 +6,6 @@
 
 using namespace granpress::test;
 
-namespace {
-const std::string material = "--material models/materials/mcc-granules.toml";
-}
-
 TEST_CASE("granpress dem: 10^8 granules are refused with the memory estimate, before filling", "[cli][memory]") {
     const Scratch scratch("dem_memory");
     std::string card = slurp("tests/data/die-tiny.toml");

@@ -13,6 +13,9 @@ namespace granpress::test {
 
 namespace fs = std::filesystem;
 
+// The default material card, as the flag the commands take.
+inline const std::string material = "--material models/materials/mcc-granules.toml";
+
 struct Run {
     int exit_code = -1;
     bool exited = false;  // false: killed by a signal (a crash)
