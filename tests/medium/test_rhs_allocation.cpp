@@ -21,6 +21,9 @@ void* operator new(std::size_t size) {
     if (void* p = std::malloc(size ? size : 1)) return p;
     throw std::bad_alloc();
 }
+// These operators are the allocation functions (malloc inside, free here). GCC at -O1 inlines the
+// replaced operator new into its callers and then takes free() on its result for a mismatch.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 // Every plain form is replaced together, so that no allocation from one allocator is freed by
 // another (AddressSanitizer checks exactly that).
 void* operator new[](std::size_t size) { return ::operator new(size); }

@@ -1,63 +1,36 @@
 #pragma once
-// Root of a continuous function on a bracket [a, b] with f(a)·f(b) ≤ 0: the Illinois variant of
-// regula falsi (superlinear, never leaves the bracket). Used by the algebraic oracle.
+// Roots of continuous functions on a bracket, for the medium's solvers.
 #include <cmath>
+#include <cstdint>
+#include <utility>
+
+#include <boost/math/tools/toms748_solve.hpp>
+#include <fmt/format.h>
+
+#include "granpress/core/error.hpp"
 
 namespace granpress::medium {
 
+// Root of a continuous function on a bracket [a, b] with f(a)·f(b) ≤ 0, to ~2e-15 relative: Alefeld,
+// Potra and Shi's TOMS 748 (Boost.Math), which never leaves the bracket. Used by the algebraic oracle
+// and for the phase-end guesses that set every solver's output grid. It takes 8 and 23 evaluations of
+// the bed for the default curve's peak and unloading end, where the Illinois variant of regula falsi
+// took 13 and 35: the bed near the unloading threshold is a sum of (λk − λ)^{3/2} terms that end one
+// by one, on which regula falsi creeps.
 template <class F>
-double bracketed_root(F&& f, double a, double b, double fa, double fb, double tolerance = 1e-15) {
+double bracketed_root(F&& f, double a, double b, double fa, double fb) {
     if (fa == 0.0) return a;
     if (fb == 0.0) return b;
-    int side = 0;
-    for (int it = 0; it < 200; ++it) {
-        const double c = (a * fb - b * fa) / (fb - fa);
-        const double fc = f(c);
-        if (fc == 0.0 || std::abs(b - a) <= tolerance * std::max(1.0, std::abs(c))) return c;
-        if ((fc > 0.0) == (fb > 0.0)) {
-            b = c;
-            fb = fc;
-            if (side == -1) fa *= 0.5;
-            side = -1;
-        } else {
-            a = c;
-            fa = fc;
-            if (side == 1) fb *= 0.5;
-            side = 1;
-        }
+    if (!((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)))
+        throw NumericalError(fmt::format("no root bracketed on [{:.15g}, {:.15g}] (f = {:g}, {:g})", a, b, fa, fb));
+    if (a > b) {
+        std::swap(a, b);
+        std::swap(fa, fb);
     }
-    return (a * fb - b * fa) / (fb - fa);
-}
-
-// The same with a bisection step whenever two Illinois steps have not halved the bracket: regula falsi
-// creeps when |f(a)| ≪ |f(b)| by many orders of magnitude (an event function ∝ (δ − δp)^{3/2} just
-// after first touch against O(1) at the interval end), bisection bounds the work at ~2 log2(width/tol).
-template <class F>
-double safeguarded_root(F&& f, double a, double b, double fa, double fb, double tolerance = 1e-15) {
-    if (fa == 0.0) return a;
-    if (fb == 0.0) return b;
-    int side = 0;
-    double width = std::abs(b - a);
-    for (int it = 0; it < 300; ++it) {
-        const bool bisect = it % 2 == 1 && std::abs(b - a) > 0.5 * width;
-        if (it % 2 == 1) width = std::abs(b - a);
-        double c = bisect ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa);
-        if (!((c - a) * (c - b) <= 0.0)) c = 0.5 * (a + b);  // rounding put it outside the bracket
-        const double fc = f(c);
-        if (fc == 0.0 || std::abs(b - a) <= tolerance * std::max(1.0, std::abs(c))) return c;
-        if ((fc > 0.0) == (fb > 0.0)) {
-            b = c;
-            fb = fc;
-            if (side == -1 && !bisect) fa *= 0.5;
-            side = -1;
-        } else {
-            a = c;
-            fa = fc;
-            if (side == 1 && !bisect) fb *= 0.5;
-            side = 1;
-        }
-    }
-    return 0.5 * (a + b);
+    std::uintmax_t iterations = 200;
+    const auto bracket = boost::math::tools::toms748_solve(f, a, b, fa, fb,
+                                                           boost::math::tools::eps_tolerance<double>(52), iterations);
+    return 0.5 * (bracket.first + bracket.second);
 }
 
 }  // namespace granpress::medium

@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "granpress/core/error.hpp"
-#include "granpress/medium/bracketed_root.hpp"
 #include "granpress/medium/kinematics.hpp"
 
 namespace granpress::medium {

@@ -42,7 +42,7 @@ PhaseEnd cohortwise_phase(CompactionProblem& problem, CohortPaths& paths, const 
         if (crossed) {
             ++curve.stats.events;
             auto f = [&](double l) { return upper(l, paths.bed_at(l)) - stop_pressure; };
-            const double at = safeguarded_root(f, previous, stretch, previous_pressure - stop_pressure,
+            const double at = bracketed_root(f, previous, stretch, previous_pressure - stop_pressure,
                                              pressure - stop_pressure);
             const BedSample end = paths.bed_at(at);
             const double end_pressure = upper(at, end);
