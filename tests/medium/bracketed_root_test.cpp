@@ -1,0 +1,35 @@
+// The bracketed root of the medium's solvers (phase-end guesses, the cohort-wise stop).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "granpress/core/error.hpp"
+#include "granpress/medium/bracketed_root.hpp"
+
+using granpress::NumericalError;
+using granpress::medium::bracketed_root;
+
+TEST_CASE("bracketed_root: exact roots to ~2e-15 in either bracket order, and few evaluations", "[medium][root]") {
+    int evaluations = 0;
+    // A steep, convex stand-in for the loading pressure: P = (1 − λ)^{3/2} e^{20(1 − λ)}, target 1.
+    auto loading = [&](double l) {
+        ++evaluations;
+        return std::pow(1.0 - l, 1.5) * std::exp(20.0 * (1.0 - l)) - 1.0;
+    };
+    const double root = bracketed_root(loading, 0.5, 1.0, loading(0.5), loading(1.0));
+    CHECK(std::abs(loading(root)) < 1e-13);  // |dP/dλ| ~ 20 at the root: |Δλ| ≲ 5e-15
+    CHECK(evaluations <= 14);  // 12, with the two at the ends
+    CHECK(bracketed_root(loading, 1.0, 0.5, loading(1.0), loading(0.5)) == Approx(root).epsilon(4e-15));
+
+    // √2 exactly, on a polynomial.
+    auto square = [](double x) { return x * x - 2.0; };
+    CHECK(bracketed_root(square, 1.0, 2.0, -1.0, 2.0) == Approx(std::sqrt(2.0)).epsilon(4e-15));
+    // A root at an end is returned as it is.
+    CHECK(bracketed_root(square, std::sqrt(2.0), 2.0, 0.0, 2.0) == std::sqrt(2.0));
+}
+
+TEST_CASE("bracketed_root: no sign change (or NaN) on the bracket is a NumericalError", "[medium][root]") {
+    auto f = [](double x) { return x * x + 1.0; };
+    CHECK_THROWS_AS(bracketed_root(f, -1.0, 1.0, 2.0, 2.0), NumericalError);
+    CHECK_THROWS_AS(bracketed_root(f, -1.0, 1.0, std::nan(""), 2.0), NumericalError);
+}
