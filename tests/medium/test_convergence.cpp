@@ -161,10 +161,11 @@ double size_node_error(NormalModel law, int nodes) {
 TEST_CASE("size nodes: for Hertz contacts the pair quadrature converges exponentially (the integrand is smooth)",
           "[medium][convergence]") {
     // Every Hertz pair term scales as √R* (Ra + Rb)^{5/2} under affine strain: smooth in both sizes, so
-    // the iterated Gauss rules converge faster than any power (measured: 3.4e-4 at 3 nodes, 1.4e-7 at 6;
-    // a second-order rule, as equal-width classes were, gains a factor 4 from 3 to 6).
+    // the iterated rules converge faster than any power (measured: 1.5e-3 at 3 nodes, 5.4e-7 at 6; a
+    // second-order rule, as equal-width classes were, gains a factor 4 from 3 to 6). The outer rule is
+    // Gauss–Radau (one degree less than Gauss, which gave 3.4e-4 and 1.4e-7) for the capped law's recovery.
     const double three = size_node_error(NormalModel::hertz, 3), six = size_node_error(NormalModel::hertz, 6);
-    CHECK(three < 1e-3);
+    CHECK(three < 2e-3);
     CHECK(six < 1e-6);
     CHECK(six < 1e-3 * three);
 }
@@ -173,11 +174,12 @@ TEST_CASE("size nodes: the capped law, whose per-particle cap has a kink on Ra =
           "[medium][convergence]") {
     // The split along the kink keeps every Gauss rule on a smooth part; what remains converges at about
     // third order (the orientation and birth quadratures' own kinks). Measured, frictionless, to D = 0.9
-    // and back: at 3 nodes 1.3 % in the loading pressure and 4.7 % in the in-die recovery (the larger),
-    // at 6 nodes 0.1 %. The bound guards that figure; the ratio, the order.
+    // and back: at 3 nodes 0.87 % in the loading pressure and 2.1 % in the in-die recovery (the larger;
+    // plain Gauss outer rules, without the largest size as a node, gave 1.2 % and 4.7 %), at 6 nodes
+    // 0.13 %. The bound guards that figure; the ratio, the order.
     const double three = size_node_error(NormalModel::thornton_ning_capped, 3);
     const double six = size_node_error(NormalModel::thornton_ning_capped, 6);
     INFO("3 nodes: " << three << ", 6 nodes: " << six);
-    CHECK(three < 6e-2);
+    CHECK(three < 3e-2);
     CHECK(six < 0.125 * three);
 }

@@ -9,7 +9,7 @@
 namespace granpress {
 
 struct QuadratureRule {
-    std::vector<double> nodes;    // in (a, b), increasing
+    std::vector<double> nodes;    // in (a, b), increasing (Gauss–Radau: the last is b)
     std::vector<double> weights;  // positive, summing to ∫ w over [a, b]
 };
 
@@ -17,6 +17,10 @@ struct QuadratureRule {
 // discretised Stieltjes procedure on a composite Gauss–Legendre grid (512 points): exact to rounding
 // for weights smooth on [a, b]. count in [1, 64]; w must be finite and non-negative with ∫ w > 0.
 QuadratureRule weighted_gauss(const std::function<double(double)>& weight, double a, double b, int count);
+
+// Gauss–Radau for the same weight: `count` nodes, the last one at b, exact for w·p with p of degree
+// < 2·count − 1. For integrals whose features of interest sit at b itself.
+QuadratureRule weighted_gauss_radau(const std::function<double(double)>& weight, double a, double b, int count);
 
 // ∫ f over [a, b] on the same composite Gauss–Legendre grid: exact to rounding for f smooth on [a, b].
 double integrate_smooth(const std::function<double(double)>& f, double a, double b);

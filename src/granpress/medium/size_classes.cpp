@@ -74,13 +74,19 @@ double kink_ratio(const Material& a, const Material& b, NormalModel model) {
 // ∫∫ over {d_b ≤ ratio · d_a} (below) of S_a(d_a) S_b(d_b), as Gauss nodes: outer in d_a over the
 // pieces of [a_lo, a_hi] where the inner range [b_lo, min(b_hi, ratio d_a)] is not empty and changes
 // form at most at its ends, inner in d_b. Calls emit(d_a, d_b, weight).
+// The outer rule is Gauss–Radau with the largest size d_a = a_hi as a node: the in-die recovery (the
+// unloading end at 1e-4 of the peak) is set by the last contacts to open, those of the largest granules
+// with the smallest (δm − δp grows with the size ratio), at the corner (a_hi, b_lo) of the size domain
+// that Gauss nodes stay away from. Measured (capped law, to D = 0.9 and back, against 12 nodes): at 3
+// nodes the recovery error falls from 4.7 % to 2.1 % and the loading error from 1.3 % to ~1 %; a Radau
+// inner rule at b_lo as well overshoots the recovery (+2.6 %).
 template <class Emit>
 void region_below(const SurfaceDensity& sa, double a_lo, double a_hi, const SurfaceDensity& sb, double b_lo,
                   double b_hi, double ratio, int nodes, Emit&& emit) {
     const double start = std::max(a_lo, b_lo / ratio), bend = std::clamp(b_hi / ratio, a_lo, a_hi);
     for (const auto& [lo, hi] : {std::pair{start, std::max(start, bend)}, std::pair{std::max(start, bend), a_hi}}) {
         if (!(hi > lo)) continue;
-        const QuadratureRule outer = weighted_gauss(sa, lo, hi, nodes);
+        const QuadratureRule outer = hi == a_hi ? weighted_gauss_radau(sa, lo, hi, nodes) : weighted_gauss(sa, lo, hi, nodes);
         for (std::size_t i = 0; i < outer.nodes.size(); ++i) {
             const double top = std::min(b_hi, ratio * outer.nodes[i]);
             if (!(top > b_lo)) continue;
