@@ -78,8 +78,8 @@ double kink_ratio(const Material& a, const Material& b, NormalModel model) {
 // unloading end at 1e-4 of the peak) is set by the last contacts to open, those of the largest granules
 // with the smallest (δm − δp grows with the size ratio), at the corner (a_hi, b_lo) of the size domain
 // that Gauss nodes stay away from. Measured (capped law, to D = 0.9 and back, against 12 nodes): at 3
-// nodes the recovery error falls from 4.7 % to 2.1 % and the loading error from 1.3 % to ~1 %; a Radau
-// inner rule at b_lo as well overshoots the recovery (+2.6 %).
+// nodes the recovery error falls from 4.7 % to 2.1 % and the loading error from 1.2 % to 0.87 %. A Radau
+// inner rule at b_lo as well overshoots the recovery (+5.9 % on the MCC card, against −2.4 % without).
 template <class Emit>
 void region_below(const SurfaceDensity& sa, double a_lo, double a_hi, const SurfaceDensity& sb, double b_lo,
                   double b_hi, double ratio, int nodes, Emit&& emit) {
