@@ -22,7 +22,7 @@ struct Case {
 void curve(benchmark::State& state, Case c) {
     Material m = io::load_material_card(GRANPRESS_SOURCE_DIR "/models/materials/mcc-granules.toml").material;
     if (!c.friction) m.sliding_friction = m.wall_friction = 0.0;
-    MediumSettings s;  // defaults: 24 orientation × 8 gap nodes, linear closure, Z0 = 6
+    MediumSettings s;  // defaults: automatic orientation nodes (20; 40 for one size) × 8 gap nodes, linear closure, Z0 = 6
     s.size_classes = c.size_classes;
     s.closure.coordination_slope = c.slope;
     const MediumModel model = build_medium_model(m, s);
@@ -63,7 +63,7 @@ BENCHMARK_CAPTURE(curve, cohortwise_friction_3classes_k0, Case{true, 3, 0.0, Int
     ->Unit(benchmark::kMillisecond)->Repetitions(9)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(curve, cvode_friction_3classes_k0, Case{true, 3, 0.0, IntegratorKind::cvode})
     ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);
-// The scenario cards' full resolution with friction (1944 cohorts: 9 size pair types × 24 × (1 + 8)).
+// The scenario cards' full resolution with friction (1620 cohorts: 9 size pair types × 20 × (1 + 8)).
 BENCHMARK_CAPTURE(curve, cvode_friction_3classes_k12, Case{true, 3, 12.0, IntegratorKind::cvode})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(curve, odeint_friction_3classes_k12, Case{true, 3, 12.0, IntegratorKind::odeint})

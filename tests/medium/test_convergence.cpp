@@ -54,13 +54,14 @@ Material sieve_fraction(double friction) {
 TEST_CASE("node doubling changes the pressure by < 0.5 % at the default resolution (3 size classes)",
           "[medium][convergence]") {
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
-    s.size_classes = 3;  // the defaults and the scenario cards' resolution: 24 orientation × 8 gap nodes
+    s.size_classes = 3;  // the defaults and the scenario cards' resolution: 20 orientation × 8 gap nodes
     s.orientation_nodes = orientation_nodes_for(MediumSettings{}, 9);  // automatic, 9 size pair types
     s.gap_nodes = MediumSettings{}.gap_nodes;
-    REQUIRE(s.orientation_nodes == 24);
+    REQUIRE(s.orientation_nodes == 20);
     REQUIRE(s.gap_nodes == 8);
     double recovery = 0.0;
-    // Measured 0.33 % (0.35 % with 32 nodes plain in c and 16 gap nodes equally spaced in D).
+    // Measured 0.33 %, as at 24 nodes (0.48 % at 16; 0.35 % with 32 nodes plain in c and 16 gap nodes
+    // equally spaced in D).
     CHECK(doubling_change(sieve_fraction(0.0), s, IntegratorKind::algebraic, recovery) < 5e-3);
     CHECK(recovery < 5e-3);
 }
@@ -70,7 +71,7 @@ TEST_CASE("monodisperse beds need 40 orientation nodes for < 0.5 % (the cap kink
     MediumSettings s = test_settings(NormalModel::thornton_ning_capped, 12.0);
     s.gap_nodes = MediumSettings{}.gap_nodes;
     double recovery = 0.0;
-    // 24 → 48, the size distributions' count, changes it by about 0.9 % (measured): not enough, so the
+    // 24 → 48 changes it by about 0.9 % (measured; a size distribution needs only 20): not enough, so the
     // automatic count of a bed of one size is 40 (0.34 %).
     s.orientation_nodes = 24;
     CHECK(doubling_change(test_material(0.0), s, IntegratorKind::algebraic, recovery) > 5e-3);

@@ -248,7 +248,7 @@ void add_curve(CLI::App& app) {
     sub->add_option("--initial-coordination", o->initial_coordination, "Z0")->check(CLI::Range(0.1, 14.0));
     sub->add_option("--coordination-slope", o->coordination_slope, "k = dZ/dD of the linear closure")
         ->check(CLI::Range(0.0, 100.0));
-    sub->add_option("--orientation-nodes", o->orientation_nodes, "Gauss–Legendre nodes in u, cos θ0 = 1 − (1 − u)² (default: 24, or 40 for one size)")->check(CLI::Range(2, 1024));
+    sub->add_option("--orientation-nodes", o->orientation_nodes, "Gauss–Legendre nodes in u, cos θ0 = 1 − (1 − u)² (default: 20, or 40 for one size)")->check(CLI::Range(2, 1024));
     sub->add_option("--gap-nodes", o->gap_nodes, "birth / gap nodes of the closure")->check(CLI::Range(1, 1024));
     sub->add_option("--size-classes", o->size_classes, "Gauss nodes per contact end's size (n² pair types per component with sieve limits)")->check(CLI::Range(1, 64));
     sub->add_option("--out", o->out, "CSV of the curve");

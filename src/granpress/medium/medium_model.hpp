@@ -48,7 +48,7 @@ struct MediumModel {
 // The orientation nodes of `settings` for a model of `pair_types` size pair types (resolves 0, automatic).
 inline int orientation_nodes_for(const MediumSettings& settings, std::size_t pair_types) {
     if (settings.orientation_nodes > 0) return settings.orientation_nodes;
-    return pair_types == 1 ? 40 : 24;
+    return pair_types == 1 ? 40 : 20;
 }
 
 // InputError for settings the model cannot represent (node counts, a table that is not monotone…).

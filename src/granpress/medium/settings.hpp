@@ -32,7 +32,7 @@ struct MediumSettings {
     double initial_density = 0.64;  // D0, mass-based (DESIGN 1.6)
     ClosureSettings closure;
     // Gauss–Legendre nodes in u, c = cos θ0 = 1 − (1 − u)² (medium_model.cpp). 0: automatic, the counts
-    // proven by node doubling (tests/medium/test_convergence.cpp): 24 for beds with a size distribution,
+    // proven by node doubling (tests/medium/test_convergence.cpp): 20 for beds with a size distribution,
     // 40 for a bed of one size, whose single cap kink in c is sharper.
     int orientation_nodes = 0;
     int gap_nodes = 8;           // birth nodes (linear, k > 0) or nodes in u = (N − Z0)/A (shell)
