@@ -17,8 +17,8 @@ TEST_CASE("bracketed_root: exact roots to ~2e-15 in either bracket order, and fe
         return std::pow(1.0 - l, 1.5) * std::exp(20.0 * (1.0 - l)) - 1.0;
     };
     const double root = bracketed_root(loading, 0.5, 1.0, loading(0.5), loading(1.0));
-    CHECK(std::abs(loading(root)) < 1e-13);  // |dP/dλ| ~ 20 at the root: |Δλ| ≲ 5e-15
     CHECK(evaluations <= 14);  // 12, with the two at the ends
+    CHECK(std::abs(loading(root)) < 1e-13);  // |dP/dλ| ≈ 30 at the root: |Δλ| ≲ 3e-15
     CHECK(bracketed_root(loading, 1.0, 0.5, loading(1.0), loading(0.5)) == Approx(root).epsilon(4e-15));
 
     // √2 exactly, on a polynomial.

@@ -86,7 +86,8 @@ void region_below(const SurfaceDensity& sa, double a_lo, double a_hi, const Surf
     const double start = std::max(a_lo, b_lo / ratio), bend = std::clamp(b_hi / ratio, a_lo, a_hi);
     for (const auto& [lo, hi] : {std::pair{start, std::max(start, bend)}, std::pair{std::max(start, bend), a_hi}}) {
         if (!(hi > lo)) continue;
-        const QuadratureRule outer = hi == a_hi ? weighted_gauss_radau(sa, lo, hi, nodes) : weighted_gauss(sa, lo, hi, nodes);
+        const QuadratureRule outer =
+            hi == a_hi ? weighted_gauss_radau(sa, lo, hi, nodes) : weighted_gauss(sa, lo, hi, nodes);
         for (std::size_t i = 0; i < outer.nodes.size(); ++i) {
             const double top = std::min(b_hi, ratio * outer.nodes[i]);
             if (!(top > b_lo)) continue;
