@@ -250,7 +250,7 @@ void add_curve(CLI::App& app) {
         ->check(CLI::Range(0.0, 100.0));
     sub->add_option("--orientation-nodes", o->orientation_nodes, "Gauss–Legendre nodes in u, cos θ0 = 1 − (1 − u)² (default: 20, or 40 for one size)")->check(CLI::Range(2, 1024));
     sub->add_option("--gap-nodes", o->gap_nodes, "birth / gap nodes of the closure")->check(CLI::Range(1, 1024));
-    sub->add_option("--size-classes", o->size_classes, "Gauss nodes per contact end's size (n² pair types per component with sieve limits)")->check(CLI::Range(1, 64));
+    sub->add_option("--size-classes", o->size_classes, "quadrature nodes per contact end's size (n² pair types per component with sieve limits)")->check(CLI::Range(1, 64));
     sub->add_option("--out", o->out, "CSV of the curve");
     sub->add_option("--plot", o->plot, "PNG plot of pressure against density (needs --out)");
     sub->add_option("--json", o->json, "JSON summary");

@@ -36,7 +36,7 @@ struct MediumSettings {
     // 40 for a bed of one size, whose single cap kink in c is sharper.
     int orientation_nodes = 0;
     int gap_nodes = 8;           // birth nodes (linear, k > 0) or nodes in u = (N − Z0)/A (shell)
-    int size_classes = 3;        // Gauss nodes per contact end's size (size_classes.hpp: n² pair types per component)
+    int size_classes = 3;        // quadrature nodes per contact end's size (size_classes.hpp: n² pair types per component)
 };
 
 }  // namespace granpress::medium
