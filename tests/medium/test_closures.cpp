@@ -2,6 +2,7 @@
 // pair-contact-frequency rule.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "granpress/medium/bed_state.hpp"
@@ -92,6 +93,12 @@ TEST_CASE("surface rule over sizes: the triangle below the cap kink, counted twi
         CHECK(p.radius_a <= 355e-6);
     }
     CHECK(total == Approx(1.0).epsilon(1e-14));
+    // From 3 nodes on, the largest size is an outer node (Gauss–Radau: the recovery's last contacts);
+    // one node stays at the surface-weighted mean, below it.
+    CHECK(std::any_of(pairs.begin(), pairs.end(), [](const PairType& p) { return p.radius_a == 355e-6; }));
+    const auto one = make_pair_types(Formulation::single(m), NormalModel::thornton_ning_capped, 1);
+    REQUIRE(one.size() == 1);
+    CHECK(one.front().radius_a < 0.9 * 355e-6);
     // Two components whose per-particle caps differ (κ 0.22 and 0.11): the kink is at 0.22 Ra = 0.11 Rb.
     Material b = m;
     b.max_plastic_indentation_ratio = 0.11;

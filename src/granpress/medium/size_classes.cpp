@@ -80,14 +80,16 @@ double kink_ratio(const Material& a, const Material& b, NormalModel model) {
 // that Gauss nodes stay away from. Measured (capped law, to D = 0.9 and back, against 12 nodes): at 3
 // nodes the recovery error falls from 4.7 % to 2.1 % and the loading error from 1.2 % to 0.87 %. A Radau
 // inner rule at b_lo as well overshoots the recovery (+5.9 % on the MCC card, against −2.4 % without).
+// With 1 or 2 nodes a fixed node leaves too few free ones: the loading error grew from 71 % and 8.3 % to
+// 175 % and 22 %, so those keep plain Gauss.
 template <class Emit>
 void region_below(const SurfaceDensity& sa, double a_lo, double a_hi, const SurfaceDensity& sb, double b_lo,
                   double b_hi, double ratio, int nodes, Emit&& emit) {
     const double start = std::max(a_lo, b_lo / ratio), bend = std::clamp(b_hi / ratio, a_lo, a_hi);
     for (const auto& [lo, hi] : {std::pair{start, std::max(start, bend)}, std::pair{std::max(start, bend), a_hi}}) {
         if (!(hi > lo)) continue;
-        const QuadratureRule outer =
-            hi == a_hi ? weighted_gauss_radau(sa, lo, hi, nodes) : weighted_gauss(sa, lo, hi, nodes);
+        const bool radau = hi == a_hi && nodes >= 3;
+        const QuadratureRule outer = radau ? weighted_gauss_radau(sa, lo, hi, nodes) : weighted_gauss(sa, lo, hi, nodes);
         for (std::size_t i = 0; i < outer.nodes.size(); ++i) {
             const double top = std::min(b_hi, ratio * outer.nodes[i]);
             if (!(top > b_lo)) continue;

@@ -32,10 +32,11 @@ std::vector<PairType> make_pair_types(const Formulation& formulation, NormalMode
 
 // The medium's pair types: the same surface rule as a quadrature of the double integral over both
 // contact ends' sizes. Components with sieve limits (a size density) pair by iterated Gauss rules of
-// `size_nodes` nodes in each size (the outer one Gauss–Radau, with the largest size as a node), on the
-// two sides of the line where the per-particle cap δe = 2 min(κa Ra, κb Rb) has its kink (within one
-// component: the triangle d_b ≤ d_a, counted twice): size_nodes² pair types per component pair. A discrete or monodisperse component pairs by
-// the tensor rule over its classes (Gauss classes for the other end if that one has a density).
+// `size_nodes` nodes in each size (from 3 nodes on, the outer one Gauss–Radau with the largest size as
+// a node), on the two sides of the line where the per-particle cap δe = 2 min(κa Ra, κb Rb) has its
+// kink (within one component: the triangle d_b ≤ d_a, counted twice): size_nodes² pair types per
+// component pair. A discrete or monodisperse component pairs by the tensor rule over its classes
+// (Gauss classes for the other end if that one has a density).
 std::vector<PairType> make_pair_types(const Formulation& formulation, NormalModel model, int size_nodes);
 
 // Mean granule volume by number over the formulation, m³, exact from its size distributions.
