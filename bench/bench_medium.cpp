@@ -22,7 +22,8 @@ struct Case {
 void curve(benchmark::State& state, Case c) {
     Material m = io::load_material_card(GRANPRESS_SOURCE_DIR "/models/materials/mcc-granules.toml").material;
     if (!c.friction) m.sliding_friction = m.wall_friction = 0.0;
-    MediumSettings s;  // defaults: automatic orientation nodes (20; 40 for one size) × 8 gap nodes, linear closure, Z0 = 6
+    // Defaults: automatic orientation nodes (20; 40 for one size) × 8 gap nodes, linear closure, Z0 = 6.
+    MediumSettings s;
     s.size_classes = c.size_classes;
     s.closure.coordination_slope = c.slope;
     const MediumModel model = build_medium_model(m, s);
