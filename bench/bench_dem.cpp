@@ -5,6 +5,7 @@
 // bed is written as a data file and run with `pair_style granular` for the same number of steps.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <omp.h>
@@ -109,6 +111,34 @@ void BM_dem_reference_bed(benchmark::State& state) {
     state.counters["steps_per_rebuild"] = static_cast<double>(steps) / std::max(1L, sim.rebuild_count() - rebuilds0);
 }
 BENCHMARK(BM_dem_reference_bed)->Arg(1)->Arg(2)->UseRealTime()->MinTime(3.0)->Unit(benchmark::kMicrosecond);
+
+// Parallel efficiency, rate(2 threads) / (2 rate(1 thread)), from rounds of 1 thread then 2 threads
+// on the same bed, a fraction of a second each. This host's second core runs at 0.6-1.0 of the
+// first's speed for tens of seconds at a time, so the two 3-second runs above can fall in different
+// spells (their ratio moved between 0.64 and 0.97 from one run to the next); a round's two halves
+// share a spell. Reports the median round and the spread.
+void BM_dem_parallel_efficiency(benchmark::State& state) {
+    const long steps = state.range(0);
+    std::vector<double> efficiency;
+    for (auto _ : state) {
+        double rate[2] = {};
+        for (const int threads : {1, 2}) {
+            omp_set_num_threads(threads);
+            Simulation sim = reference_bed();
+            for (int k = 0; k < 20; ++k) sim.step();  // the split between the threads settles
+            const auto t0 = std::chrono::steady_clock::now();
+            for (long k = 0; k < steps; ++k) sim.step();
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            rate[threads - 1] = static_cast<double>(sim.particles().size() * steps) / elapsed;
+        }
+        efficiency.push_back(rate[1] / (2.0 * rate[0]));
+    }
+    std::sort(efficiency.begin(), efficiency.end());
+    state.counters["efficiency_median"] = efficiency[efficiency.size() / 2];
+    state.counters["efficiency_min"] = efficiency.front();
+    state.counters["efficiency_max"] = efficiency.back();
+}
+BENCHMARK(BM_dem_parallel_efficiency)->Arg(200)->Iterations(15)->Unit(benchmark::kMillisecond);
 
 // The same bed in LAMMPS, if installed: Hertz (hertz/material) + Mindlin, same step and steps.
 void BM_lammps_reference_bed(benchmark::State& state) {

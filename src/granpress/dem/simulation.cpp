@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "granpress/core/error.hpp"
 #include "granpress/dem/neighbour_grid.hpp"
@@ -66,7 +67,6 @@ bool Simulation::threaded() const {
 // but its overlap.
 void Simulation::evaluate_pairs(long& evaluations) {
     PairContacts& c = s_.pairs;
-    const auto n = static_cast<long>(c.size());
     const double dt = s_.settings.time_step;
     const auto& x = s_.particles.position;
     const auto& v = s_.particles.velocity;
@@ -74,8 +74,10 @@ void Simulation::evaluate_pairs(long& evaluations) {
     const auto& radius = s_.particles.radius;
     const auto& mass = s_.particles.mass;
     long local = 0;
-#pragma omp for schedule(static) nowait
-    for (long k = 0; k < n; ++k) {
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+    const double start = omp_get_wtime();
+    const ThreadBalance::Range part = pair_balance_.range(thread, team, c.size());
+    for (std::size_t k = part.begin; k < part.end; ++k) {
         const std::uint32_t i = c.first[k], j = c.second[k];
         ContactHistory& history = c.history[k];
         const Vec3 d = x[j] - x[i];
@@ -123,6 +125,7 @@ void Simulation::evaluate_pairs(long& evaluations) {
         c.normal_force[k] = out.normal_force;
         c.regime[k] = out.regime;
     }
+    pair_balance_.record(thread, team, omp_get_wtime() - start);
 #pragma omp atomic
     evaluations += local;
 }
@@ -140,9 +143,11 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
     auto& p = s_.particles;
     const PairContacts& c = s_.pairs;
     long local = 0, local_unstable = n;
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+    const double start = omp_get_wtime();
+    const ThreadBalance::Range part = particle_balance_.range(thread, team, p.size());
     // Wall laws depend only on the particle's radius: made when a particle touches a wall.
-#pragma omp for schedule(static) nowait
-    for (long i = 0; i < n; ++i) {
+    for (long i = static_cast<long>(part.begin); i < static_cast<long>(part.end); ++i) {
         Vec3 force = p.mass[i] * s_.settings.gravity;
         Vec3 torque{};
         double stiffness = 0.0;
@@ -219,6 +224,7 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
             if (check && !(ratio >= limit) && i < local_unstable) local_unstable = i;  // NaN too
         }
     }
+    particle_balance_.record(thread, team, omp_get_wtime() - start);
 #pragma omp atomic
     evaluations += local;
     if (local_unstable < n) {
@@ -228,25 +234,30 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
 }
 
 // Serial sums in particle order: the same bits for every thread count. A particle off the wall
-// adds +0.0, which changes no sum (every normal force is ≥ 0 and the sum starts at +0.0), so it
-// is skipped.
+// adds +0.0, which changes no sum (every normal force is ≥ 0 and the sum starts at +0.0): added
+// without a branch (off or on is unpredictable), the three walls' sums side by side, so that
+// their addition chains overlap.
 void Simulation::sum_wall_forces() {
-    for (int wi = 0; wi < wall_count; ++wi) {
-        double sum = 0.0;
-        for (double f : s_.wall[wi].normal_force)
-            if (f != 0.0) sum += f;
-        s_.wall_force[wi] = sum;
-    }
+    std::array<double, wall_count> sum{};
+    const std::size_t n = s_.particles.size();
+    for (std::size_t i = 0; i < n; ++i)
+        for (int wi = 0; wi < wall_count; ++wi) sum[wi] += s_.wall[wi].normal_force[i];
+    for (int wi = 0; wi < wall_count; ++wi) s_.wall_force[wi] = sum[wi];
 }
 
 long Simulation::force_pass(bool kick) {
     long evaluations = 0, unstable = static_cast<long>(s_.particles.size());
+    const int team = threaded() ? omp_get_max_threads() : 1;
+    pair_balance_.prepare(team);
+    particle_balance_.prepare(team);
 #pragma omp parallel if (threaded())
     {
         evaluate_pairs(evaluations);
 #pragma omp barrier
         sum_particle_forces(kick, evaluations, unstable);
     }
+    pair_balance_.rebalance();
+    particle_balance_.rebalance();
     s_.contact_evaluations += evaluations;
     sum_wall_forces();
     return unstable;

@@ -9,6 +9,7 @@
 
 #include "granpress/contact/same_material_pairs.hpp"
 #include "granpress/dem/simulation_state.hpp"
+#include "granpress/dem/thread_balance.hpp"
 
 namespace granpress::dem {
 
@@ -82,6 +83,9 @@ private:
     // state, rebuilt by both constructors. Particles far from a wall with none are skipped without
     // touching their 80-byte histories (a cache line each, three walls, every particle, every step).
     std::array<std::vector<std::uint8_t>, wall_count> wall_remembers_;
+    // How the pair loop and the particle loop are split between the threads (not state: no result
+    // depends on it).
+    ThreadBalance pair_balance_, particle_balance_;
 };
 
 }  // namespace granpress::dem
