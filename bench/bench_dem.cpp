@@ -112,6 +112,17 @@ void BM_dem_reference_bed(benchmark::State& state) {
 }
 BENCHMARK(BM_dem_reference_bed)->Arg(1)->Arg(2)->UseRealTime()->MinTime(3.0)->Unit(benchmark::kMicrosecond);
 
+// One neighbour rebuild of the reference bed (the search, then the merge into the contact store),
+// which the step does every `steps_per_rebuild` steps; 1 and 2 threads (the merge is serial).
+void BM_dem_neighbour_rebuild(benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(0));
+    omp_set_num_threads(threads);
+    Simulation sim = reference_bed();
+    for (auto _ : state) sim.rebuild_neighbours();
+    state.counters["pairs"] = static_cast<double>(sim.pairs().size());
+}
+BENCHMARK(BM_dem_neighbour_rebuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+
 // Parallel efficiency, rate(2 threads) / (2 rate(1 thread)), from rounds of 1 thread then 2 threads
 // on the same bed, a fraction of a second each. This host's second core runs at 0.6-1.0 of the
 // first's speed for tens of seconds at a time, so the two 3-second runs above can fall in different

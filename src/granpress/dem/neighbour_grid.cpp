@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include <omp.h>
@@ -74,19 +75,30 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
             const long x0 = index_along(xi.x - reach, lo.x, nx), x1 = index_along(xi.x + reach, lo.x, nx);
             const long y0 = index_along(xi.y - reach, lo.y, ny), y1 = index_along(xi.y + reach, lo.y, ny);
             const long z0 = index_along(xi.z - reach, lo.z, nz), z1 = index_along(xi.z + reach, lo.z, nz);
-            partners.clear();
+            std::size_t span = 0;  // members in the searched cells: room for every one
+            for (long z = z0; z <= z1; ++z)
+                for (long y = y0; y <= y1; ++y) {
+                    const auto row = static_cast<std::size_t>((z * ny + y) * nx);
+                    span += count[row + x1 + 1] - count[row + x0];
+                }
+            if (partners.size() < span) partners.resize(span);
+            // Without branches: whether a member is a partner is a coin toss (about half have a
+            // lower index), so each is written and kept by advancing the count, or overwritten.
+            const auto self = static_cast<std::uint32_t>(i);
+            std::size_t found = 0;
             for (long z = z0; z <= z1; ++z)
                 for (long y = y0; y <= y1; ++y) {
                     const auto row = static_cast<std::size_t>((z * ny + y) * nx);
                     for (std::uint32_t m = count[row + x0]; m < count[row + x1 + 1]; ++m) {
                         const Member& other = members[m];
-                        if (other.index <= i) continue;
                         const double cut = radius[i] + other.radius + skin;
-                        if (norm2(other.x - xi) < cut * cut) partners.push_back(other.index);
+                        partners[found] = other.index;
+                        found += static_cast<std::size_t>((other.index > self) & (norm2(other.x - xi) < cut * cut));
                     }
                 }
-            std::sort(partners.begin(), partners.end());
-            for (std::uint32_t j : partners) block.emplace_back(static_cast<std::uint32_t>(i), j);
+            const auto end = partners.begin() + static_cast<std::ptrdiff_t>(found);
+            std::sort(partners.begin(), end);
+            for (auto j = partners.begin(); j != end; ++j) block.emplace_back(self, *j);
         }
     }
     std::size_t total = 0;
