@@ -1,10 +1,12 @@
 #pragma once
 // How one loop over [0, n) is split between the OpenMP threads: by measured time, not by count.
-// The work per item is uneven and clustered in space (a pair that touches costs a contact law, one
-// that does not a distance; particles on the moving punch add a wall contact each), so equal counts
-// left one thread waiting for the other at every barrier (issue 4). Which thread takes an item
-// never changes a result: every item writes only its own slots, and the sums run in a fixed order
-// elsewhere. So the split may follow the clock without touching the bits.
+// The work per item is uneven and clustered in space, particles being numbered by layers: a pair
+// that touches costs a contact law, one that does not a distance; a particle on a punch adds a wall
+// contact. While the column fills, its bottom is in contact and its top falls free; under a fast
+// punch the top layer holds three times the wall contacts of the bottom one. Equal counts then
+// left a thread waiting at every barrier (issue 4). Which thread takes an item never changes a
+// result: every item writes only its own slots, and the sums run in a fixed order elsewhere. So
+// the split may follow the clock without touching the bits.
 #include <algorithm>
 #include <cstddef>
 #include <vector>
@@ -60,8 +62,10 @@ public:
             target[k] = cut_[t] + share * (cut_[t + 1] - cut_[t]);
         }
         const double least = 0.125 / static_cast<double>(threads);
-        for (std::size_t k = 1; k < threads; ++k)
-            cut_[k] = std::clamp(0.5 * (cut_[k] + target[k]), cut_[k - 1] + least, 1.0 - least * static_cast<double>(threads - k));
+        for (std::size_t k = 1; k < threads; ++k) {
+            const double room = 1.0 - least * static_cast<double>(threads - k);  // for the parts after k
+            cut_[k] = std::clamp(0.5 * (cut_[k] + target[k]), cut_[k - 1] + least, room);
+        }
     }
 
     // Where part t starts, as a fraction of n (t = 0 … threads).
