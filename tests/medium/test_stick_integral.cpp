@@ -35,7 +35,7 @@ double rate(double stretch, void* data) {
     const double c = r->cohort->orientation_cosine, distance = r->cohort->initial_distance;
     const double s = stretch_factor(stretch, c);
     const double overlap = (r->pair->contact_distance - distance) + distance * (1.0 - stretch * stretch) * c * c / (1.0 + s);
-    const double slip_rate = distance * c * current_sine(c, s);
+    const double slip_rate = distance * c * current_sine(orientation_sine(c), s);
     if (!r->stiffness) return slip_rate;
     const contact::NormalState n = contact::evaluate_normal(r->pair->law.normal, overlap, r->history);
     return contact::tangential_stiffness(r->pair->law.tangential, n.contact_radius) * slip_rate;

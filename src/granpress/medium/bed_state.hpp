@@ -24,8 +24,9 @@ struct CohortPoint {
     double tangential_stiffness = 0.0;  // kt = (16/3) G* a
 };
 
+// `sine` = orientation_sine(cohort.orientation_cosine), for a caller that keeps it.
 inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
-                                   double stretch) {
+                                   double stretch, double sine) {
     CohortPoint p;
     const double c = cohort.orientation_cosine;
     const double s = stretch_factor(stretch, c);
@@ -33,12 +34,16 @@ inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, c
     p.branch_length = r * s;
     p.overlap = affine_overlap(pair.contact_distance, r, stretch, c, s);
     p.cos_theta = current_cosine(stretch, c, s);
-    p.sin_theta = current_sine(c, s);
+    p.sin_theta = current_sine(sine, s);
     p.overlap_rate = -r * stretch_factor_rate(stretch, c, s);
     p.slip_rate = r * c * p.sin_theta;
     p.normal = contact::evaluate_normal(pair.law.normal, pair.cap_branch, p.overlap, history);  // the shared law
     p.tangential_stiffness = contact::tangential_stiffness(pair.law.tangential, p.normal.contact_radius);
     return p;
+}
+inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
+                                   double stretch) {
+    return evaluate_cohort(pair, cohort, history, stretch, orientation_sine(cohort.orientation_cosine));
 }
 
 // Bulk state of the bed. Stresses are compression-positive Cauchy stresses, Pa.

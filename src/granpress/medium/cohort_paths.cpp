@@ -79,7 +79,7 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
 // Inlined into the per-node loops, so that consecutive cohorts' square roots overlap (as in the
 // algebraic oracle's loop); called out of line it costs twice as much per cohort.
 [[gnu::always_inline]] inline CohortPoint CohortPaths::evaluate(std::size_t k, double stretch) const {
-    return evaluate_cohort(*terms_[k].pair, *terms_[k].cohort, problem_.history(k), stretch);
+    return evaluate_cohort(*terms_[k].pair, *terms_[k].cohort, problem_.history(k), stretch, geometry_[k].sine);
 }
 
 bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const { return p.overlap > terms_[k].touching; }

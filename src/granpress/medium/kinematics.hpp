@@ -2,6 +2,7 @@
 // Exact affine die kinematics (DESIGN 1.6): axial stretch λ = H/H0, no lateral strain. A pair at
 // initial centre distance r and initial orientation cosine c = cos θ0 to the punch axis is at
 // distance r·s(λ, c) with s = √(1 − (1 − λ²) c²). Pure inline functions, no state.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -22,9 +23,11 @@ inline double stretch_factor_rate(double stretch, double orientation_cosine, dou
 inline double current_cosine(double stretch, double orientation_cosine, double s) {
     return stretch * orientation_cosine / s;
 }
-inline double current_sine(double orientation_cosine, double s) {
-    return std::sqrt(std::max(0.0, 1.0 - orientation_cosine * orientation_cosine)) / s;
+// b = sin θ0 = √(1 − c²): a constant of the cohort, which the cohort-wise path keeps.
+inline double orientation_sine(double orientation_cosine) {
+    return std::sqrt(std::max(0.0, 1.0 - orientation_cosine * orientation_cosine));
 }
+inline double current_sine(double orientation_sine, double s) { return orientation_sine / s; }
 
 // Overlap of a pair whose radii sum to `contact_distance` (2R monodisperse), δ = (Ra + Rb) − r s,
 // written without cancellation through 1 − s = (1 − λ²)c²/(1 + s): a near-lateral pair (c ≈ 1e-3)

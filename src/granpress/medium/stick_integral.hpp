@@ -28,7 +28,7 @@ struct CohortGeometry {
 
 inline CohortGeometry cohort_geometry(double contact_distance, double initial_distance, double cosine) {
     return {contact_distance, initial_distance, initial_distance - contact_distance, cosine,
-            std::sqrt(std::max(0.0, 1.0 - cosine * cosine))};
+            orientation_sine(cosine)};
 }
 
 // The overlap without cancellation (affine_overlap): the stick increment over a scan interval is a
