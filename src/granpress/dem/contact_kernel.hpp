@@ -59,10 +59,13 @@ inline constexpr double sphere_rotation_factor = 3.5;
 
 // `damping_ratio` ζ gives the viscous normal force c·(approach speed), c = 2ζ√(m* kn,el)
 // (the optional small bed damping of DESIGN 1.4; zero in collide and in energy tests).
-// `history` goes in as the last step left it and comes out updated.
-inline ContactOutcome evaluate_contact(const contact::ContactLaw& law, ContactHistory& history,
-                                       const ContactKinematics& k, double effective_mass, double damping_ratio,
-                                       double dt) {
+// `history` goes in as the last step left it and comes out updated. Inlined into the engine's
+// loops: a pair is one long chain of dependent roots and divisions, and only without a call
+// between them can the core overlap one pair's chain with the next (the bench's step on one
+// thread: 1377–1439 µs called, 1252–1342 µs inlined; the same bits).
+[[gnu::always_inline]] inline ContactOutcome evaluate_contact(const contact::ContactLaw& law,
+                                                              ContactHistory& history, const ContactKinematics& k,
+                                                              double effective_mass, double damping_ratio, double dt) {
     ContactOutcome out;
     const contact::NormalState s = contact::evaluate_normal(law.normal, k.overlap, history.normal);
     history.normal = s.history;
