@@ -75,13 +75,6 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
             const long x0 = index_along(xi.x - reach, lo.x, nx), x1 = index_along(xi.x + reach, lo.x, nx);
             const long y0 = index_along(xi.y - reach, lo.y, ny), y1 = index_along(xi.y + reach, lo.y, ny);
             const long z0 = index_along(xi.z - reach, lo.z, nz), z1 = index_along(xi.z + reach, lo.z, nz);
-            std::size_t span = 0;  // members in the searched cells: room for every one
-            for (long z = z0; z <= z1; ++z)
-                for (long y = y0; y <= y1; ++y) {
-                    const auto row = static_cast<std::size_t>((z * ny + y) * nx);
-                    span += count[row + x1 + 1] - count[row + x0];
-                }
-            if (partners.size() < span) partners.resize(span);
             // Without branches: whether a member is a partner is a coin toss (about half have a
             // lower index), so each is written and kept by advancing the count, or overwritten.
             const auto self = static_cast<std::uint32_t>(i);
@@ -89,7 +82,9 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
             for (long z = z0; z <= z1; ++z)
                 for (long y = y0; y <= y1; ++y) {
                     const auto row = static_cast<std::size_t>((z * ny + y) * nx);
-                    for (std::uint32_t m = count[row + x0]; m < count[row + x1 + 1]; ++m) {
+                    const std::uint32_t first = count[row + x0], last = count[row + x1 + 1];
+                    if (partners.size() < found + (last - first)) partners.resize(found + (last - first));
+                    for (std::uint32_t m = first; m < last; ++m) {
                         const Member& other = members[m];
                         const double cut = radius[i] + other.radius + skin;
                         partners[found] = other.index;
