@@ -40,15 +40,19 @@ namespace {
 BedStress bed_with(const MediumModel& model, double stretch, double min_stretch,
                    const contact::NormalHistory* histories) {
     BedStress b;
+    std::vector<OrientationPoint> here, at_min;
+    orientation_points(model, stretch, here);
+    orientation_points(model, min_stretch, at_min);
     for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
         const Cohort& c = model.cohorts[k];
         if (!ever_touched(c, min_stretch)) continue;
         const PairType& pair = model.pairs[static_cast<std::size_t>(c.pair)];
+        const std::size_t j = static_cast<std::size_t>(c.orientation);
         // History: the largest overlap of a strain-controlled contact is its overlap at min λ.
         contact::NormalHistory history;
         if (min_stretch < stretch)
-            history = histories ? histories[k] : evaluate_cohort(pair, c, contact::NormalHistory{}, min_stretch).normal.history;
-        add_cohort(b, c, evaluate_cohort(pair, c, history, stretch), 0.0);
+            history = histories ? histories[k] : evaluate_cohort(pair, c, contact::NormalHistory{}, at_min[j]).normal.history;
+        add_cohort(b, c, evaluate_cohort(pair, c, history, here[j]), 0.0);
     }
     finish_bed(b, model, model.settings.initial_density / stretch);
     b.coordination = closure_coordination(model, b.coordination, model.settings.initial_density / min_stretch);

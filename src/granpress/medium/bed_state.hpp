@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "granpress/contact/normal.hpp"
 #include "granpress/contact/tangential.hpp"
@@ -24,22 +25,54 @@ struct CohortPoint {
     double tangential_stiffness = 0.0;  // kt = (16/3) G* a
 };
 
-// `sine` = orientation_sine(cohort.orientation_cosine), for a caller that keeps it.
+// The kinematics every cohort of one orientation node shares at stretch λ. The affine map scales a
+// pair's geometry by its initial distance r only, so a sweep over the cohorts takes this node's root
+// and four divisions once per node (orientation_points) instead of once per cohort.
+struct OrientationPoint {
+    double cosine = 0.0;           // c = cos θ0
+    double factor = 1.0;           // s(λ, c)
+    double closed = 0.0;           // 1 − s, without cancellation (closed_fraction)
+    double factor_rate = 0.0;      // ds/dλ = λc²/s
+    double cos_theta = 0.0, sin_theta = 0.0;  // current orientation to the axis
+};
+
+// `sine` = orientation_sine(c).
+inline OrientationPoint orientation_point(double stretch, double cosine, double sine) {
+    const double s = stretch_factor(stretch, cosine);
+    return {cosine, s, closed_fraction(stretch, cosine, s), stretch_factor_rate(stretch, cosine, s),
+            current_cosine(stretch, cosine, s), current_sine(sine, s)};
+}
+
+// Every orientation node of the model at one stretch, indexed by Cohort::orientation. Allocates
+// nothing if `out` already has a place for each node.
+inline void orientation_points(const MediumModel& model, double stretch, std::vector<OrientationPoint>& out) {
+    out.resize(model.orientation_cosines.size());
+    for (std::size_t j = 0; j < out.size(); ++j) {
+        const double c = model.orientation_cosines[j];
+        out[j] = orientation_point(stretch, c, orientation_sine(c));
+    }
+}
+
+// `at` is the cohort's orientation node at the stretch of evaluation.
 inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
-                                   double stretch, double sine) {
+                                   const OrientationPoint& at) {
     CohortPoint p;
-    const double c = cohort.orientation_cosine;
-    const double s = stretch_factor(stretch, c);
     const double r = cohort.initial_distance;
-    p.branch_length = r * s;
-    p.overlap = affine_overlap(pair.contact_distance, r, stretch, c, s);
-    p.cos_theta = current_cosine(stretch, c, s);
-    p.sin_theta = current_sine(sine, s);
-    p.overlap_rate = -r * stretch_factor_rate(stretch, c, s);
-    p.slip_rate = r * c * p.sin_theta;
+    p.branch_length = r * at.factor;
+    p.overlap = r * at.closed - (r - pair.contact_distance);  // affine_overlap
+    p.cos_theta = at.cos_theta;
+    p.sin_theta = at.sin_theta;
+    p.overlap_rate = -r * at.factor_rate;
+    p.slip_rate = r * at.cosine * p.sin_theta;
     p.normal = contact::evaluate_normal(pair.law.normal, pair.cap_branch, p.overlap, history);  // the shared law
     p.tangential_stiffness = contact::tangential_stiffness(pair.law.tangential, p.normal.contact_radius);
     return p;
+}
+// The same doubles for one cohort at any stretch; `sine` = orientation_sine(cohort.orientation_cosine),
+// for a caller that keeps it.
+inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
+                                   double stretch, double sine) {
+    return evaluate_cohort(pair, cohort, history, orientation_point(stretch, cohort.orientation_cosine, sine));
 }
 inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
                                    double stretch) {

@@ -70,6 +70,7 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
     first_checkpoint_.assign(n, 0);
     checkpoint_count_.assign(n, 0);
     full_.assign(static_cast<std::size_t>(problem.size()), 0.0);
+    orientations_.resize(model.orientation_cosines.size());
     // Events in one scan interval are few (a cohort switches at most a few times in it): room for
     // two per cohort keeps advance() allocation-free.
     checkpoints_.reserve(2 * n + 16);
@@ -296,6 +297,7 @@ BedSample CohortPaths::advance(double stretch) {
     double active = 0.0;
     checkpoints_.clear();
     const double min_stretch = std::min(min_stretch_, stretch);
+    orientation_points(model_, stretch, orientations_);
     for (std::size_t k = 0; k < state_.size(); ++k) {
         start_[k] = state_[k];
         first_checkpoint_[k] = static_cast<std::uint32_t>(checkpoints_.size());
@@ -311,7 +313,7 @@ BedSample CohortPaths::advance(double stretch) {
             out.stress.fraction_separated += c.weight;
             continue;
         }
-        const CohortPoint p = evaluate(k, stretch);
+        const CohortPoint p = evaluate_cohort(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
         ++advances_;
         double t = 0.0;
         if (frictional_ && !settle(k, stretch, p, t)) {
@@ -332,6 +334,7 @@ BedSample CohortPaths::bed_at(double stretch) const {
     BedSample out;
     double active = 0.0;
     const double min_stretch = std::min(min_stretch_, stretch);
+    orientation_points(model_, stretch, orientations_);
     for (std::size_t k = 0; k < state_.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         if (!ever_touched(c, min_stretch)) continue;
@@ -340,7 +343,7 @@ BedSample CohortPaths::bed_at(double stretch) const {
             out.stress.fraction_separated += c.weight;
             continue;
         }
-        const CohortPoint p = evaluate(k, stretch);
+        const CohortPoint p = evaluate_cohort(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
         const State& s = state_at(k, stretch);
         add_cohort(out.stress, c, p, tangential_force(k, s, stretch, p));
         if (p.normal.force > 0.0) {

@@ -98,6 +98,8 @@ private:
     std::vector<std::uint32_t> first_checkpoint_, checkpoint_count_;
     std::vector<double> full_;  // a full-length problem state for the problem's per-cohort decisions
     std::vector<double> breakpoints_ahead_;
+    // The orientation nodes at the stretch of the sweep in progress (advance, bed_at): scratch.
+    mutable std::vector<OrientationPoint> orientations_;
     long advances_ = 0, events_ = 0, breakpoints_ = 0;
     mutable long evaluations_ = 0;
 };

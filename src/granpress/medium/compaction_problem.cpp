@@ -9,7 +9,8 @@ namespace granpress::medium {
 
 CompactionProblem::CompactionProblem(const MediumModel& model, const DieColumn& die)
     : model_(model), die_(die), cohort_count_(static_cast<int>(model.cohorts.size())),
-      history_(model.cohorts.size()), noise_floor_(model.cohorts.size(), 0.0), mode_(model.cohorts.size(), TangentialMode::slip_forward) {
+      history_(model.cohorts.size()), noise_floor_(model.cohorts.size(), 0.0), mode_(model.cohorts.size(), TangentialMode::slip_forward),
+      orientations_(model.orientation_cosines.size()) {
     frictional_ = false;
     for (const auto& p : model.pairs) frictional_ = frictional_ || p.law.tangential.friction > 0.0;
 }
@@ -59,12 +60,13 @@ BedStress CompactionProblem::bed(double stretch, const double* y, double& slidin
     double active = 0.0;
     sliding = 0.0;
     const double min_stretch = std::min(min_stretch_, stretch);
+    orientation_points(model_, stretch, orientations_);
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         const bool touched = ever_touched(c, min_stretch);
         if (!touched && !(frictional_ && (ydot || g))) continue;
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-        const CohortPoint p = evaluate_cohort(pair, c, history_[k], stretch);
+        const CohortPoint p = evaluate_cohort(pair, c, history_[k], orientations_[c.orientation]);
         const bool contact = in_contact(k, p);
         if (touched) {
             const double t = frictional_ ? tangential_force(k, p, y) : 0.0;
@@ -134,9 +136,11 @@ void CompactionProblem::cohort_directions(std::size_t k, int* d) const {
 }
 
 void CompactionProblem::tangential_forces(double stretch, const double* y, double* out) const {
+    orientation_points(model_, stretch, orientations_);
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
-        const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
+        const CohortPoint p =
+            evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], orientations_[c.orientation]);
         out[k] = frictional_ ? tangential_force(k, p, y) : 0.0;
     }
 }

@@ -96,6 +96,9 @@ private:
     std::vector<contact::NormalHistory> history_;  // at the phase start
     std::vector<double> noise_floor_;              // per cohort: forces below it are integration noise
     std::vector<TangentialMode> mode_;
+    // The orientation nodes at the stretch of the sweep in progress (bed, tangential_forces): scratch,
+    // so that the right-hand side allocates nothing after its first call.
+    mutable std::vector<OrientationPoint> orientations_;
 };
 
 }  // namespace granpress::medium

@@ -142,6 +142,7 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
         c[k] = 1.0 - v * v;
         wc[k] *= 2.0 * v;
     }
+    m.orientation_cosines = c;
     const auto gaps = closure_nodes(m.settings);
     // Per cohort: the cohort, its normal history, its state in the integrators (CVODE keeps a
     // dozen vectors of the state size, Odeint's dense Dormand–Prince as many), its two root
@@ -158,6 +159,7 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
             for (std::size_t k = 0; k < c.size(); ++k) {
                 Cohort h;
                 h.pair = p;
+                h.orientation = static_cast<int>(k);
                 h.orientation_cosine = c[k];
                 h.weight = g.weight * wc[k] * pair.share;
                 if (g.birth_density > 0.0) {

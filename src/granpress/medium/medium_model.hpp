@@ -28,6 +28,7 @@ struct PairType {
 // One cohort: the contacts of one pair type, one orientation node, one gap/birth node.
 struct Cohort {
     int pair = 0;
+    int orientation = 0;              // index into MediumModel::orientation_cosines
     double orientation_cosine = 0.0;  // c = cos θ0
     double initial_distance = 0.0;    // r, centre distance in the initial bed (affine reference)
     double weight = 0.0;              // contacts per particle that this cohort stands for
@@ -40,6 +41,7 @@ struct MediumModel {
     MediumSettings settings;
     std::vector<PairType> pairs;
     std::vector<Cohort> cohorts;
+    std::vector<double> orientation_cosines;  // the orientation nodes c, shared by every pair type and gap node
     // Particles per unit volume = relative density × this (D is mass-based: solid volume / bed volume).
     double particles_per_solid_volume = 0.0;
     double mean_particle_volume = 0.0;
