@@ -24,11 +24,16 @@ struct CohortGeometry {
     double initial_gap = 0.0;       // r − (Ra + Rb), kept apart: exact 0 for contacts touching at D0
     double cosine = 0.0;            // c = cos θ0
     double sine = 0.0;              // b = √(1 − c²)
+    // Constants of tan θ(δ), kept so that the loading quadrature's integrand takes one division.
+    double inverse_distance = 0.0;  // 1/r
+    double inverse_cosine2 = 0.0;   // 1/c²
+    double initial_tangent = 0.0;   // tan θ0 = b/c
 };
 
 inline CohortGeometry cohort_geometry(double contact_distance, double initial_distance, double cosine) {
-    return {contact_distance, initial_distance, initial_distance - contact_distance, cosine,
-            orientation_sine(cosine)};
+    const double sine = orientation_sine(cosine);
+    return {contact_distance, initial_distance, initial_distance - contact_distance, cosine, sine,
+            1.0 / initial_distance, 1.0 / (cosine * cosine), sine / cosine};
 }
 
 // The overlap without cancellation (affine_overlap): the stick increment over a scan interval is a
@@ -54,9 +59,9 @@ inline double tangential_displacement_change(const CohortGeometry& g, double str
 
 // tan θ of the pair at overlap δ: s = (D − δ)/r, λ² = 1 − (1 − s²)/c², with 1 − s = (r − D + δ)/r.
 inline double tangent_at_overlap(const CohortGeometry& g, double overlap) {
-    const double one_minus_s = (g.initial_gap + overlap) / g.initial_distance;
-    const double stretch2 = 1.0 - one_minus_s * (2.0 - one_minus_s) / (g.cosine * g.cosine);
-    return g.sine / (g.cosine * std::sqrt(std::max(stretch2, std::numeric_limits<double>::min())));
+    const double one_minus_s = (g.initial_gap + overlap) * g.inverse_distance;
+    const double stretch2 = 1.0 - one_minus_s * (2.0 - one_minus_s) * g.inverse_cosine2;
+    return g.initial_tangent / std::sqrt(std::max(stretch2, std::numeric_limits<double>::min()));
 }
 
 namespace detail {
