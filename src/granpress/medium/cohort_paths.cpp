@@ -85,13 +85,14 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
 
 bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const { return p.overlap > terms_[k].touching; }
 
-double CohortPaths::loading_increment(std::size_t k, double from, double to) const {
+double CohortPaths::loading_increment(std::size_t k, const State& from, double to, double overlap_to) const {
     const CohortGeometry& g = geometry_[k];
     const PairType& pair = *terms_[k].pair;
     const contact::ContactLaw& law = pair.law;
+    const double overlap_from = std::isnan(from.overlap) ? cohort_overlap(g, from.stretch) : from.overlap;
     return loading_stick_increment(g, law.normal, pair.cap_branch, problem_.history(k),
-                                   law.tangential.stiffness_per_radius, cohort_overlap(g, from), cohort_overlap(g, to),
-                                   stick_panels(to - from), evaluations_);
+                                   law.tangential.stiffness_per_radius, overlap_from, overlap_to,
+                                   stick_panels(to - from.stretch), evaluations_);
 }
 
 double CohortPaths::unloading_decrement(std::size_t k, double from, double to) const {
@@ -99,16 +100,16 @@ double CohortPaths::unloading_decrement(std::size_t k, double from, double to) c
     return tangential_displacement_change(g, from, stretch_factor(from, g.cosine), to, stretch_factor(to, g.cosine));
 }
 
-double CohortPaths::stick_value(std::size_t k, const State& s, double stretch) const {
+double CohortPaths::stick_value(std::size_t k, const State& s, double stretch, double overlap) const {
     if (stretch == s.stretch) return s.value;
-    return direction_ < 0.0 ? s.value + loading_increment(k, s.stretch, stretch)
+    return direction_ < 0.0 ? s.value + loading_increment(k, s, stretch, overlap)
                             : s.value - unloading_decrement(k, s.stretch, stretch);
 }
 
 double CohortPaths::tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const {
     if (!frictional_ || !in_contact(k, p)) return 0.0;  // T = 0 out of contact whatever the mode
     if (s.mode != TangentialMode::stick) return sign_of(s.mode) * terms_[k].friction * p.normal.force;
-    const double value = stick_value(k, s, stretch);
+    const double value = stick_value(k, s, stretch, p.overlap);
     return direction_ < 0.0 ? value : p.tangential_stiffness * value;
 }
 
@@ -127,7 +128,8 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
     checkpoints_.clear();
     std::copy(y, y + full_.size(), full_.begin());
     for (std::size_t k = 0; k < state_.size(); ++k) {
-        state_[k] = {stretch, frictional_ ? y[1 + k] : 0.0, problem_.mode(k)};
+        const CohortPoint here = evaluate(k, stretch);
+        state_[k] = {stretch, frictional_ ? y[1 + k] : 0.0, problem_.mode(k), here.overlap};
         start_[k] = state_[k];
         first_checkpoint_[k] = 0;
         checkpoint_count_[k] = 0;
@@ -135,7 +137,7 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
         terms_[k].touching = contact::touching_overlap(terms_[k].pair->law.normal, problem_.history(k));
         const CohortGeometry& g = geometry_[k];
         const double l = stretch_at_overlap(g.contact_distance, g.initial_distance, g.cosine, terms_[k].touching);
-        const bool contact = in_contact(k, evaluate(k, stretch));
+        const bool contact = in_contact(k, here);
         const double infinity = std::numeric_limits<double>::infinity();
         if (direction_ < 0.0) apart_[k] = contact ? infinity : std::isfinite(l) ? l : -infinity;
         else apart_[k] = !contact ? -infinity : std::isfinite(l) ? l : infinity;
@@ -167,14 +169,17 @@ bool CohortPaths::find_event(std::size_t k, double end, const CohortPoint& at_en
     auto limit = [&](const CohortPoint& p) {
         return direction_ < 0.0 ? q.friction * p.normal.force : q.limit_per_overlap * (p.overlap - q.touching);
     };
-    const double value = stick_value(k, s, end), bound = limit(at_end);
+    const double value = stick_value(k, s, end, at_end.overlap), bound = limit(at_end);
     value_at_end = value;
     double best = none;
     bool forward = false;
     for (const double side : {1.0, -1.0}) {
         const double g_end = side * value - bound;
         if (!(g_end > 0.0)) continue;
-        auto g = [&](double l) { return side * stick_value(k, s, l) - limit(evaluate(k, l)); };
+        auto g = [&](double l) {
+            const CohortPoint p = evaluate(k, l);
+            return side * stick_value(k, s, l, p.overlap) - limit(p);
+        };
         const double root = first_crossing(g, left, end, g_end);
         if (std::isnan(best) || direction_ * (root - best) < 0.0) {
             best = root;
@@ -195,6 +200,7 @@ void CohortPaths::advance_segment(std::size_t k, double end, const CohortPoint& 
     State& s = state_[k];
     if (!frictional_) {
         s.stretch = end;
+        s.overlap = at_end.overlap;
         return;
     }
     int events_here = 0;
@@ -207,8 +213,9 @@ void CohortPaths::advance_segment(std::size_t k, double end, const CohortPoint& 
             // the way, at the closed-form stretch where δ falls to δp; events only up to there.
             const double loss = contact_end_[k];
             if (direction_ < 0.0 || !std::isfinite(loss) || !(loss > s.stretch)) {
-                if (s.mode == TangentialMode::stick) s.value = stick_value(k, s, end);
+                if (s.mode == TangentialMode::stick) s.value = stick_value(k, s, end, at_end.overlap);
                 s.stretch = end;
+                s.overlap = at_end.overlap;
                 return;
             }
             stop = std::min(loss, end);
@@ -217,8 +224,9 @@ void CohortPaths::advance_segment(std::size_t k, double end, const CohortPoint& 
         Event e;
         double value = s.value;
         if (!find_event(k, stop, at_stop, e, value)) {
-            if (s.mode == TangentialMode::stick) s.value = stop == end ? value : stick_value(k, s, end);
+            if (s.mode == TangentialMode::stick) s.value = stop == end ? value : stick_value(k, s, end, at_end.overlap);
             s.stretch = end;
+            s.overlap = at_end.overlap;
             return;
         }
         ++events_;
@@ -265,8 +273,9 @@ bool CohortPaths::settle(std::size_t k, double to, const CohortPoint& at_to, dou
         // Not touching yet (loading), or apart since an earlier interval (unloading): T = 0.
         const double loss = contact_end_[k];
         if (direction_ > 0.0 && std::isfinite(loss) && loss > s.stretch) return false;
-        if (s.mode == TangentialMode::stick) s.value = stick_value(k, s, to);
+        if (s.mode == TangentialMode::stick) s.value = stick_value(k, s, to, at_to.overlap);
         s.stretch = to;
+        s.overlap = at_to.overlap;
         return true;
     }
     // The event functions are monotone or unimodal between caps: no sign change at `to`, no event.
@@ -274,14 +283,16 @@ bool CohortPaths::settle(std::size_t k, double to, const CohortPoint& at_to, dou
         const double sign = sign_of(s.mode);
         if (problem_.restick_margin(k, at_to, sign) > 0.0) return false;
         s.stretch = to;
+        s.overlap = at_to.overlap;
         tangential = sign * q.friction * at_to.normal.force;
         return true;
     }
-    const double value = stick_value(k, s, to);
+    const double value = stick_value(k, s, to, at_to.overlap);
     const double limit = direction_ < 0.0 ? q.friction * at_to.normal.force : q.limit_per_overlap * (at_to.overlap - q.touching);
     if (value > limit || value < -limit) return false;
     s.value = value;
     s.stretch = to;
+    s.overlap = at_to.overlap;
     tangential = direction_ < 0.0 ? value : at_to.tangential_stiffness * value;
     return true;
 }
@@ -305,10 +316,12 @@ BedSample CohortPaths::advance(double stretch) {
         const Cohort& c = model_.cohorts[k];
         if (!ever_touched(c, min_stretch)) {  // not touching anywhere in the interval: T = 0
             state_[k].stretch = stretch;
+            state_[k].overlap = none;
             continue;
         }
         if (apart(k, std::min(stretch, state_[k].stretch))) {  // apart through the whole interval
             state_[k].stretch = stretch;
+            state_[k].overlap = none;
             out.stress.coordination += c.weight;
             out.stress.fraction_separated += c.weight;
             continue;

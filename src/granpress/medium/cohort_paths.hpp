@@ -8,6 +8,7 @@
 // CompactionProblem's own, so this path and the integrators make the same decisions.
 // The state is kept in CompactionProblem's variables (T on loading, ξ = T/kt on unloading).
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "granpress/medium/bed_state.hpp"
@@ -44,6 +45,9 @@ private:
         double stretch = 1.0;
         double value = 0.0;  // T (loading) or ξ (unloading) while sticking; unused while sliding
         TangentialMode mode = TangentialMode::slip_forward;
+        // δ at `stretch` where the sweep had it at hand (NaN: not kept): the start of the next loading
+        // stick increment, which would otherwise take a root and a division to find it again.
+        double overlap = std::numeric_limits<double>::quiet_NaN();
     };
     struct Event {
         double stretch;
@@ -65,10 +69,13 @@ private:
     // The common case of advance(): no cap ahead and no event by `to`. False: take the general path.
     bool settle(std::size_t k, double to, const CohortPoint& at_to, double& tangential);
     bool in_contact(std::size_t k, const CohortPoint& p) const;
-    double loading_increment(std::size_t k, double from, double to) const;
+    double loading_increment(std::size_t k, const State& from, double to, double overlap_to) const;
     double unloading_decrement(std::size_t k, double from, double to) const;
-    // The stick state from `s` at `stretch` (no event in between).
-    double stick_value(std::size_t k, const State& s, double stretch) const;
+    // The stick state from `s` at `stretch` (no event in between), where the overlap is `overlap`.
+    double stick_value(std::size_t k, const State& s, double stretch, double overlap) const;
+    double stick_value(std::size_t k, const State& s, double stretch) const {
+        return stick_value(k, s, stretch, cohort_overlap(geometry_[k], stretch));
+    }
     double tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const;
     const State& state_at(std::size_t k, double stretch) const;
     void advance_cohort(std::size_t k, double to, const CohortPoint& at_to);
