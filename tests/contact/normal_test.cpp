@@ -189,11 +189,13 @@ TEST_CASE("A cap at the yield overlap is plain Hertz, no cap is the original law
     REQUIRE(load_to(far_cap, 50 * original.yield_overlap).force == load_to(original, 50 * original.yield_overlap).force);
 }
 
-TEST_CASE("normal_force_of, and evaluate_normal with a kept cap branch, give evaluate_normal's doubles on every branch",
+TEST_CASE("normal_force_of, evaluate_normal with a kept cap branch and with the history given give evaluate_normal's "
+          "doubles on every branch",
           "[contact]") {
     // Random load-unload-reload paths through elastic, plastic, unloading and capped points: the
     // force from the returned history and regime is the force evaluate_normal returned, and the
-    // medium's overload (cap_branch made once) returns the same force and history.
+    // medium's overloads (cap_branch made once; the history given, not updated) return the same
+    // force, and the same history or the one they were given.
     test::RandomMaterials random;
     long points = 0;
     std::array<long, 5> seen{};
@@ -216,6 +218,14 @@ TEST_CASE("normal_force_of, and evaluate_normal with a kept cap branch, give eva
                 REQUIRE(kept.history.max_overlap == s.history.max_overlap);
                 REQUIRE(kept.history.branch.unloading_radius == s.history.branch.unloading_radius);
                 REQUIRE(kept.history.branch.plastic_overlap == s.history.branch.plastic_overlap);
+                const NormalState given = evaluate_normal_given_history(law, cap, overlap, h);
+                REQUIRE(given.force == s.force);
+                REQUIRE(given.stiffness == s.stiffness);
+                REQUIRE(given.contact_radius == s.contact_radius);
+                REQUIRE(given.regime == s.regime);
+                REQUIRE(given.history.max_overlap == h.max_overlap);
+                REQUIRE(given.history.branch.unloading_radius == h.branch.unloading_radius);
+                REQUIRE(given.history.branch.plastic_overlap == h.branch.plastic_overlap);
                 h = s.history;
                 REQUIRE(normal_force_of(law, overlap, s.history, s.regime) == s.force);
                 ++seen[static_cast<std::size_t>(s.regime)];

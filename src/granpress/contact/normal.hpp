@@ -98,24 +98,27 @@ inline NormalState on_branch(const NormalLaw& law, const UnloadingBranch& b, dou
     return {(2.0 / 3.0) * stiffness * stretch, stiffness, a, regime, history};  // seed eq. 4
 }
 
-// `cap()` gives cap_branch(law): made on the way past δe only, or kept by the caller.
-template <class CapBranch>
+// `cap()` gives cap_branch(law): made on the way past δe only, or kept by the caller. With
+// `update_history` false the history comes back as given: the same force, stiffness, contact radius
+// and regime, without the new unloading branch on the plastic line (three divisions and a root).
+template <bool update_history = true, class CapBranch>
 inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const NormalHistory& history, CapBranch&& cap) {
     NormalHistory h = history;
     if (overlap > h.max_overlap) {  // virgin loading, or reloading past δm
-        h.max_overlap = overlap;
+        if constexpr (update_history) h.max_overlap = overlap;
         if (overlap <= law.yield_overlap) {  // seed eq. 1
             const double a = std::sqrt(law.effective_radius * overlap);
             const double stiffness = 2.0 * law.effective_modulus * a;
             return {(2.0 / 3.0) * stiffness * overlap, stiffness, a, Regime::elastic, h};
         }
         if (overlap <= law.max_plastic_overlap) {  // seed eq. 3
-            h.branch = unloading_branch(law, overlap);
+            if constexpr (update_history) h.branch = unloading_branch(law, overlap);
             return {law.yield_force + law.plastic_stiffness * (overlap - law.yield_overlap),
                     law.plastic_stiffness, std::sqrt(law.effective_radius * overlap), Regime::plastic, h};
         }
-        h.branch = cap();  // past δe: the unloading law of δe for loading too (seed §2.2)
-        return detail::on_branch(law, h.branch, overlap, Regime::capped, h);
+        const UnloadingBranch capped = cap();  // past δe: the unloading law of δe for loading too (seed §2.2)
+        if constexpr (update_history) h.branch = capped;
+        return detail::on_branch(law, capped, overlap, Regime::capped, h);
     }
     if (overlap <= 0.0 && h.max_overlap <= law.yield_overlap) return {0.0, 0.0, 0.0, Regime::separated, h};
     if (h.max_overlap <= law.yield_overlap) {
@@ -136,6 +139,13 @@ inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const N
 inline NormalState evaluate_normal(const NormalLaw& law, const UnloadingBranch& cap, double overlap,
                                    const NormalHistory& history) {
     return detail::evaluate_normal(law, overlap, history, [&cap] { return cap; });
+}
+// The same force, stiffness, contact radius and regime, with `history` returned as given: for a
+// caller that keeps the history itself. The medium evaluates each cohort many times along a phase
+// from the history of its start (δ is monotone in λ within a phase) and updates it only there.
+inline NormalState evaluate_normal_given_history(const NormalLaw& law, const UnloadingBranch& cap, double overlap,
+                                                 const NormalHistory& history) {
+    return detail::evaluate_normal<false>(law, overlap, history, [&cap] { return cap; });
 }
 
 // The force of the point that evaluate_normal returned (its overlap, updated history and regime),

@@ -52,7 +52,7 @@ BedStress bed_with(const MediumModel& model, double stretch, double min_stretch,
         contact::NormalHistory history;
         if (min_stretch < stretch)
             history = histories ? histories[k] : evaluate_cohort(pair, c, contact::NormalHistory{}, at_min[j]).normal.history;
-        add_cohort(b, c, evaluate_cohort(pair, c, history, here[j]), 0.0);
+        add_cohort(b, c, evaluate_cohort_in_phase(pair, c, history, here[j]), 0.0);
     }
     finish_bed(b, model, model.settings.initial_density / stretch);
     b.coordination = closure_coordination(model, b.coordination, model.settings.initial_density / min_stretch);

@@ -53,9 +53,10 @@ inline void orientation_points(const MediumModel& model, double stretch, std::ve
     }
 }
 
-// `at` is the cohort's orientation node at the stretch of evaluation.
-inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
-                                   const OrientationPoint& at) {
+namespace detail {
+template <bool update_history>
+inline CohortPoint cohort_point(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
+                                const OrientationPoint& at) {
     CohortPoint p;
     const double r = cohort.initial_distance;
     p.branch_length = r * at.factor;
@@ -64,9 +65,31 @@ inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, c
     p.sin_theta = at.sin_theta;
     p.overlap_rate = -r * at.factor_rate;
     p.slip_rate = r * at.cosine * p.sin_theta;
-    p.normal = contact::evaluate_normal(pair.law.normal, pair.cap_branch, p.overlap, history);  // the shared law
+    if constexpr (update_history) p.normal = contact::evaluate_normal(pair.law.normal, pair.cap_branch, p.overlap, history);
+    else p.normal = contact::evaluate_normal_given_history(pair.law.normal, pair.cap_branch, p.overlap, history);
     p.tangential_stiffness = contact::tangential_stiffness(pair.law.tangential, p.normal.contact_radius);
     return p;
+}
+}  // namespace detail
+
+// `at` is the cohort's orientation node at the stretch of evaluation.
+inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
+                                   const OrientationPoint& at) {
+    return detail::cohort_point<true>(pair, cohort, history, at);  // the shared law
+}
+// The same point with p.normal.history = `history` as given: what a sweep along a phase needs, since
+// the history at the phase start is exact through the phase and advances only at its start.
+inline CohortPoint evaluate_cohort_in_phase(const PairType& pair, const Cohort& cohort,
+                                            const contact::NormalHistory& history, const OrientationPoint& at) {
+    return detail::cohort_point<false>(pair, cohort, history, at);
+}
+inline CohortPoint evaluate_cohort_in_phase(const PairType& pair, const Cohort& cohort,
+                                            const contact::NormalHistory& history, double stretch, double sine) {
+    return evaluate_cohort_in_phase(pair, cohort, history, orientation_point(stretch, cohort.orientation_cosine, sine));
+}
+inline CohortPoint evaluate_cohort_in_phase(const PairType& pair, const Cohort& cohort,
+                                            const contact::NormalHistory& history, double stretch) {
+    return evaluate_cohort_in_phase(pair, cohort, history, stretch, orientation_sine(cohort.orientation_cosine));
 }
 // The same doubles for one cohort at any stretch; `sine` = orientation_sine(cohort.orientation_cosine),
 // for a caller that keeps it.

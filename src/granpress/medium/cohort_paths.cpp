@@ -80,7 +80,7 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
 // Inlined into the per-node loops, so that consecutive cohorts' square roots overlap (as in the
 // algebraic oracle's loop); called out of line it costs twice as much per cohort.
 [[gnu::always_inline]] inline CohortPoint CohortPaths::evaluate(std::size_t k, double stretch) const {
-    return evaluate_cohort(*terms_[k].pair, *terms_[k].cohort, problem_.history(k), stretch, geometry_[k].sine);
+    return evaluate_cohort_in_phase(*terms_[k].pair, *terms_[k].cohort, problem_.history(k), stretch, geometry_[k].sine);
 }
 
 bool CohortPaths::in_contact(std::size_t k, const CohortPoint& p) const { return p.overlap > terms_[k].touching; }
@@ -326,7 +326,7 @@ BedSample CohortPaths::advance(double stretch) {
             out.stress.fraction_separated += c.weight;
             continue;
         }
-        const CohortPoint p = evaluate_cohort(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
+        const CohortPoint p = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
         ++advances_;
         double t = 0.0;
         if (frictional_ && !settle(k, stretch, p, t)) {
@@ -356,7 +356,7 @@ BedSample CohortPaths::bed_at(double stretch) const {
             out.stress.fraction_separated += c.weight;
             continue;
         }
-        const CohortPoint p = evaluate_cohort(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
+        const CohortPoint p = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
         const State& s = state_at(k, stretch);
         add_cohort(out.stress, c, p, tangential_force(k, s, stretch, p));
         if (p.normal.force > 0.0) {

@@ -66,7 +66,7 @@ BedStress CompactionProblem::bed(double stretch, const double* y, double& slidin
         const bool touched = ever_touched(c, min_stretch);
         if (!touched && !(frictional_ && (ydot || g))) continue;
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-        const CohortPoint p = evaluate_cohort(pair, c, history_[k], orientations_[c.orientation]);
+        const CohortPoint p = evaluate_cohort_in_phase(pair, c, history_[k], orientations_[c.orientation]);
         const bool contact = in_contact(k, p);
         if (touched) {
             const double t = frictional_ ? tangential_force(k, p, y) : 0.0;
@@ -120,13 +120,13 @@ void CompactionProblem::cohort_terms(std::size_t k, const CohortPoint& p, bool c
 
 void CompactionProblem::cohort_rhs(std::size_t k, double stretch, const double* y, double* rate) const {
     const Cohort& c = model_.cohorts[k];
-    const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
+    const CohortPoint p = evaluate_cohort_in_phase(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
     cohort_terms(k, p, in_contact(k, p), y, rate, nullptr);
 }
 
 void CompactionProblem::cohort_roots(std::size_t k, double stretch, const double* y, double* g2) const {
     const Cohort& c = model_.cohorts[k];
-    const CohortPoint p = evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
+    const CohortPoint p = evaluate_cohort_in_phase(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], stretch);
     cohort_terms(k, p, in_contact(k, p), y, nullptr, g2);
 }
 
@@ -139,8 +139,8 @@ void CompactionProblem::tangential_forces(double stretch, const double* y, doubl
     orientation_points(model_, stretch, orientations_);
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
-        const CohortPoint p =
-            evaluate_cohort(model_.pairs[static_cast<std::size_t>(c.pair)], c, history_[k], orientations_[c.orientation]);
+        const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
+        const CohortPoint p = evaluate_cohort_in_phase(pair, c, history_[k], orientations_[c.orientation]);
         out[k] = frictional_ ? tangential_force(k, p, y) : 0.0;
     }
 }
