@@ -36,13 +36,12 @@ CurvePoint curve_point(Phase phase, double stretch, double initial_density, cons
 namespace {
 
 // The frictionless bed with the cohorts' histories given (those at min_stretch ≤ stretch), or, if
-// `histories` is null, evaluated here.
-BedStress bed_with(const MediumModel& model, double stretch, double min_stretch,
-                   const contact::NormalHistory* histories) {
+// `histories` is null, evaluated here. `here` and `at_min` hold the orientation nodes (scratch).
+BedStress bed_with(const MediumModel& model, double stretch, double min_stretch, const contact::NormalHistory* histories,
+                   std::vector<OrientationPoint>& here, std::vector<OrientationPoint>& at_min) {
     BedStress b;
-    std::vector<OrientationPoint> here, at_min;
     orientation_points(model, stretch, here);
-    orientation_points(model, min_stretch, at_min);
+    if (min_stretch < stretch && !histories) orientation_points(model, min_stretch, at_min);
     for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
         const Cohort& c = model.cohorts[k];
         if (!ever_touched(c, min_stretch)) continue;
@@ -62,7 +61,8 @@ BedStress bed_with(const MediumModel& model, double stretch, double min_stretch,
 }  // namespace
 
 BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch) {
-    return bed_with(model, stretch, min_stretch, nullptr);
+    std::vector<OrientationPoint> here, at_min;
+    return bed_with(model, stretch, min_stretch, nullptr, here, at_min);
 }
 
 namespace {
@@ -79,8 +79,9 @@ struct Evaluator {
     // min_stretch.
     mutable double history_stretch = std::numeric_limits<double>::quiet_NaN();
     mutable std::vector<contact::NormalHistory> histories;
+    mutable std::vector<OrientationPoint> here, at_min;  // bed_with's scratch
     BedStress bed(double stretch, double min_stretch) const {
-        if (!(min_stretch < stretch)) return bed_with(model, stretch, min_stretch, nullptr);
+        if (!(min_stretch < stretch)) return bed_with(model, stretch, min_stretch, nullptr, here, at_min);
         if (min_stretch != history_stretch) {
             histories.resize(model.cohorts.size());
             for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
@@ -94,7 +95,7 @@ struct Evaluator {
             }
             history_stretch = min_stretch;
         }
-        return bed_with(model, stretch, min_stretch, histories.data());
+        return bed_with(model, stretch, min_stretch, histories.data(), here, at_min);
     }
     double upper(double stretch, double min_stretch, bool loading) const {
         const BedStress b = bed(stretch, min_stretch);
