@@ -77,6 +77,17 @@ inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, c
                                    const OrientationPoint& at) {
     return detail::cohort_point<true>(pair, cohort, history, at);  // the shared law
 }
+// The same doubles for one cohort at any stretch; `sine` = orientation_sine(cohort.orientation_cosine),
+// for a caller that keeps it.
+inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
+                                   double stretch, double sine) {
+    return evaluate_cohort(pair, cohort, history, orientation_point(stretch, cohort.orientation_cosine, sine));
+}
+inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
+                                   double stretch) {
+    return evaluate_cohort(pair, cohort, history, stretch, orientation_sine(cohort.orientation_cosine));
+}
+
 // The same point with p.normal.history = `history` as given: what a sweep along a phase needs, since
 // the history at the phase start is exact through the phase and advances only at its start.
 inline CohortPoint evaluate_cohort_in_phase(const PairType& pair, const Cohort& cohort,
@@ -90,16 +101,6 @@ inline CohortPoint evaluate_cohort_in_phase(const PairType& pair, const Cohort& 
 inline CohortPoint evaluate_cohort_in_phase(const PairType& pair, const Cohort& cohort,
                                             const contact::NormalHistory& history, double stretch) {
     return evaluate_cohort_in_phase(pair, cohort, history, stretch, orientation_sine(cohort.orientation_cosine));
-}
-// The same doubles for one cohort at any stretch; `sine` = orientation_sine(cohort.orientation_cosine),
-// for a caller that keeps it.
-inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
-                                   double stretch, double sine) {
-    return evaluate_cohort(pair, cohort, history, orientation_point(stretch, cohort.orientation_cosine, sine));
-}
-inline CohortPoint evaluate_cohort(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
-                                   double stretch) {
-    return evaluate_cohort(pair, cohort, history, stretch, orientation_sine(cohort.orientation_cosine));
 }
 
 // Bulk state of the bed. Stresses are compression-positive Cauchy stresses, Pa.
