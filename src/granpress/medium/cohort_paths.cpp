@@ -263,7 +263,9 @@ void CohortPaths::advance_cohort(std::size_t k, double to, const CohortPoint& at
     }
 }
 
-bool CohortPaths::settle(std::size_t k, double to, const CohortPoint& at_to, double& tangential) {
+// Inlined into advance() for the same reason as evaluate(): consecutive cohorts' stick quadratures
+// and re-stick margins then overlap (k0 curve 1.37-1.40 -> 1.30-1.32 ms in alternating pinned runs).
+[[gnu::always_inline]] inline bool CohortPaths::settle(std::size_t k, double to, const CohortPoint& at_to, double& tangential) {
     State& s = state_[k];
     const double cap = cap_[k];
     if (std::isfinite(cap) && direction_ * (cap - s.stretch) > 0.0 && direction_ * (cap - to) <= 0.0) return false;
