@@ -9,8 +9,8 @@ namespace granpress::medium {
 
 CompactionProblem::CompactionProblem(const MediumModel& model, const DieColumn& die)
     : model_(model), die_(die), cohort_count_(static_cast<int>(model.cohorts.size())),
-      history_(model.cohorts.size()), noise_floor_(model.cohorts.size(), 0.0), mode_(model.cohorts.size(), TangentialMode::slip_forward),
-      orientations_(model.orientation_cosines.size()) {
+      history_(model.cohorts.size()), noise_floor_(model.cohorts.size(), 0.0),
+      mode_(model.cohorts.size(), TangentialMode::slip_forward), orientations_(model.orientation_cosines.size()) {
     frictional_ = false;
     for (const auto& p : model.pairs) frictional_ = frictional_ || p.law.tangential.friction > 0.0;
 }

@@ -29,13 +29,13 @@ inline double orientation_sine(double orientation_cosine) {
 }
 inline double current_sine(double orientation_sine, double s) { return orientation_sine / s; }
 
-// Overlap of a pair whose radii sum to `contact_distance` (2R monodisperse), δ = (Ra + Rb) − r s,
-// written without cancellation through 1 − s = (1 − λ²)c²/(1 + s): a near-lateral pair (c ≈ 1e-3)
-// overlaps by ~1e-7 of its size, where the plain difference keeps half the digits. `s` = s(λ, c).
 // 1 − s(λ, c) = (1 − λ²)c²/(1 + s): the part of a pair's initial distance that the die has closed.
 inline double closed_fraction(double stretch, double orientation_cosine, double s) {
     return (1.0 - stretch) * (1.0 + stretch) * (orientation_cosine * orientation_cosine) / (1.0 + s);
 }
+// Overlap of a pair whose radii sum to `contact_distance` (2R monodisperse), δ = (Ra + Rb) − r s,
+// written without cancellation through 1 − s = (1 − λ²)c²/(1 + s): a near-lateral pair (c ≈ 1e-3)
+// overlaps by ~1e-7 of its size, where the plain difference keeps half the digits. `s` = s(λ, c).
 inline double affine_overlap(double contact_distance, double initial_distance, double stretch,
                              double orientation_cosine, double s) {
     return initial_distance * closed_fraction(stretch, orientation_cosine, s) - (initial_distance - contact_distance);
