@@ -99,6 +99,7 @@ TEST_CASE("loading: the stick increment in w = √(δ − δ0) is at rounding ac
                 const double a = cohort_overlap(g, from), b = cohort_overlap(g, to);
                 long evaluations = 0;
                 const double quadrature = loading_stick_increment(g, law, pair.cap_branch, h,
+                                                                  branch_roots(law, pair.cap_branch, h),
                                                                   pair.law.tangential.stiffness_per_radius, a, b,
                                                                   stick_panels(to - from), evaluations);
                 const double exact = adaptive({&pair, &c, h, true}, from, to, {touch, rejoin, cap});

@@ -47,10 +47,8 @@ inline OrientationPoint orientation_point(double stretch, double cosine, double 
 // nothing if `out` already has a place for each node.
 inline void orientation_points(const MediumModel& model, double stretch, std::vector<OrientationPoint>& out) {
     out.resize(model.orientation_cosines.size());
-    for (std::size_t j = 0; j < out.size(); ++j) {
-        const double c = model.orientation_cosines[j];
-        out[j] = orientation_point(stretch, c, orientation_sine(c));
-    }
+    for (std::size_t j = 0; j < out.size(); ++j)
+        out[j] = orientation_point(stretch, model.orientation_cosines[j], model.orientation_sines[j]);
 }
 
 namespace detail {

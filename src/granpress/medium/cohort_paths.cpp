@@ -60,7 +60,7 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
         const PairType& pair = model.pairs[static_cast<std::size_t>(c.pair)];
         geometry_.push_back(cohort_geometry(pair.contact_distance, c.initial_distance, c.orientation_cosine));
         const double mu = pair.law.tangential.friction;
-        terms_.push_back({&pair, &c, mu, mu * pair.limit_per_stiffness});
+        terms_.push_back({&pair, &c, mu, mu * pair.limit_per_stiffness, 0.0, {}});
     }
     state_.resize(n);
     start_.resize(n);
@@ -90,7 +90,7 @@ double CohortPaths::loading_increment(std::size_t k, const State& from, double t
     const PairType& pair = *terms_[k].pair;
     const contact::ContactLaw& law = pair.law;
     const double overlap_from = std::isnan(from.overlap) ? cohort_overlap(g, from.stretch) : from.overlap;
-    return loading_stick_increment(g, law.normal, pair.cap_branch, problem_.history(k),
+    return loading_stick_increment(g, law.normal, pair.cap_branch, problem_.history(k), terms_[k].roots,
                                    law.tangential.stiffness_per_radius, overlap_from, overlap_to,
                                    stick_panels(to - from.stretch), evaluations_);
 }
@@ -134,7 +134,9 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
         first_checkpoint_[k] = 0;
         checkpoint_count_[k] = 0;
         cap_[k] = contact_end_[k] = none;
-        terms_[k].touching = contact::touching_overlap(terms_[k].pair->law.normal, problem_.history(k));
+        const PairType& pair = *terms_[k].pair;
+        terms_[k].touching = contact::touching_overlap(pair.law.normal, problem_.history(k));
+        terms_[k].roots = branch_roots(pair.law.normal, pair.cap_branch, problem_.history(k));
         const CohortGeometry& g = geometry_[k];
         const double l = stretch_at_overlap(g.contact_distance, g.initial_distance, g.cosine, terms_[k].touching);
         const bool contact = in_contact(k, here);

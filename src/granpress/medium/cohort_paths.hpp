@@ -63,6 +63,7 @@ private:
         double friction;           // μ
         double limit_per_overlap;  // μ E*/(4G*): the ξ-form limit per δ − δp (unloading)
         double touching = 0.0;     // δp of the phase's history (0: never yielded)
+        BranchRoots roots;         // of the phase's history: the loading quadrature's constant factors
     };
 
     CohortPoint evaluate(std::size_t k, double stretch) const;

@@ -143,6 +143,7 @@ MediumModel build_medium_model(const Formulation& formulation, const MediumSetti
         wc[k] *= 2.0 * v;
     }
     m.orientation_cosines = c;
+    for (const double cosine : c) m.orientation_sines.push_back(orientation_sine(cosine));
     const auto gaps = closure_nodes(m.settings);
     // Per cohort: the cohort, its normal history, its state in the integrators (CVODE keeps a
     // dozen vectors of the state size, Odeint's dense Dormand–Prince as many), its two root

@@ -42,6 +42,7 @@ struct MediumModel {
     std::vector<PairType> pairs;
     std::vector<Cohort> cohorts;
     std::vector<double> orientation_cosines;  // the orientation nodes c, shared by every pair type and gap node
+    std::vector<double> orientation_sines;    // √(1 − c²) of each node: every sweep's kinematics start from it
     // Particles per unit volume = relative density × this (D is mass-based: solid volume / bed volume).
     double particles_per_solid_volume = 0.0;
     double mean_particle_volume = 0.0;

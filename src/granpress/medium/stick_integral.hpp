@@ -72,12 +72,13 @@ inline constexpr double gl6_weight[3] = {0.4679139345726910473898703, 0.36076157
                                          0.1713244923791703450402961};
 inline constexpr double gl3_node = 0.7745966692414833770358531, gl3_weight = 5.0 / 9.0, gl3_centre_weight = 8.0 / 9.0;
 
-// ∫ kt tan θ dδ from δ1 to δ2 on one contact-radius form a = √(radius (δ − δ0)), in w = √(δ − δ0).
+// ∫ kt tan θ dδ from δ1 to δ2 on one contact-radius form a = √(radius (δ − δ0)), in w = √(δ − δ0);
+// `root_radius` = √radius.
 // The integrand w² tan θ(δ0 + w²) is analytic in w out to |w| ~ √(r c² λ²/2), far beyond one panel:
 // 6 points reach rounding (≤ 6e-13 of the increment, test_stick_integral); 3 points on panels at least
 // sixteen widths from first touch, where the relative variation of tan θ across a panel is small
 // (≤ 1e-12 measured), halve the cost for the cohorts that stick for many intervals.
-inline double stick_piece(const CohortGeometry& g, double stiffness_per_radius, double radius, double touching,
+inline double stick_piece(const CohortGeometry& g, double stiffness_per_radius, double root_radius, double touching,
                           double from, double to, int panels, long& evaluations) {
     const double w1 = std::sqrt(std::max(0.0, from - touching)), w2 = std::sqrt(std::max(0.0, to - touching));
     if (!(w2 > w1)) return 0.0;
@@ -94,7 +95,7 @@ inline double stick_piece(const CohortGeometry& g, double stiffness_per_radius, 
         for (int i = 0; i < 3; ++i) sum += gl6_weight[i] * (f(mid - half * gl6_node[i]) + f(mid + half * gl6_node[i]));
         evaluations += 6;
     }
-    return 2.0 * stiffness_per_radius * std::sqrt(radius) * half * sum;
+    return 2.0 * stiffness_per_radius * root_radius * half * sum;
 }
 }  // namespace detail
 
@@ -102,13 +103,26 @@ inline double stick_piece(const CohortGeometry& g, double stiffness_per_radius, 
 // Δδ/scale ≈ 2Δλ/λ per panel; at Δλ ≤ 0.005 the 6-point rule is at rounding (tested).
 inline int stick_panels(double stretch_span) { return 1 + static_cast<int>(std::abs(stretch_span) / 0.005); }
 
+// √ of the radii of the contact-radius forms a loading phase passes through: constant along the phase,
+// so a caller that evaluates many increments (the cohort-wise march) takes them once.
+struct BranchRoots {
+    double reloading = 0.0;  // √Rp of the history's unloading branch
+    double plastic = 0.0;    // √R* (the plastic line, as the elastic branch)
+    double cap = 0.0;        // √Rp of the cap branch
+};
+
+inline BranchRoots branch_roots(const contact::NormalLaw& law, const contact::UnloadingBranch& cap,
+                                const contact::NormalHistory& history) {
+    return {std::sqrt(history.branch.unloading_radius), std::sqrt(law.effective_radius), std::sqrt(cap.unloading_radius)};
+}
+
 // Loading stick increment T(δb) − T(δa) = ∫ kt tan θ dδ for δa ≤ δb, along the branches the shared
 // normal law takes from `history` (the history at the phase start): the unloading branch of δm up to
 // δm (reloading), the plastic line (a = √(R*δ), as the elastic branch) up to δe, the cap branch beyond
-// (`cap` = contact::cap_branch(law), which the pair type keeps).
+// (`cap` = contact::cap_branch(law), which the pair type keeps). `roots` = branch_roots(law, cap, history).
 inline double loading_stick_increment(const CohortGeometry& g, const contact::NormalLaw& law,
                                       const contact::UnloadingBranch& cap, const contact::NormalHistory& history,
-                                      double stiffness_per_radius,
+                                      const BranchRoots& roots, double stiffness_per_radius,
                                       double from, double to, int panels, long& evaluations) {
     double total = 0.0, at = from;
     if (history.max_overlap > law.yield_overlap) {
@@ -116,19 +130,18 @@ inline double loading_stick_increment(const CohortGeometry& g, const contact::No
                                                                          : std::numeric_limits<double>::infinity();
         if (at < end) {
             const double upto = std::min(to, end);
-            total += detail::stick_piece(g, stiffness_per_radius, history.branch.unloading_radius,
-                                         history.branch.plastic_overlap, at, upto, panels, evaluations);
+            total += detail::stick_piece(g, stiffness_per_radius, roots.reloading, history.branch.plastic_overlap, at,
+                                         upto, panels, evaluations);
             at = upto;
         }
     }
     if (at < to && at < law.max_plastic_overlap) {
         const double upto = std::min(to, law.max_plastic_overlap);
-        total += detail::stick_piece(g, stiffness_per_radius, law.effective_radius, 0.0, at, upto, panels, evaluations);
+        total += detail::stick_piece(g, stiffness_per_radius, roots.plastic, 0.0, at, upto, panels, evaluations);
         at = upto;
     }
     if (at < to)
-        total += detail::stick_piece(g, stiffness_per_radius, cap.unloading_radius, cap.plastic_overlap, at, to, panels,
-                                     evaluations);
+        total += detail::stick_piece(g, stiffness_per_radius, roots.cap, cap.plastic_overlap, at, to, panels, evaluations);
     return total;
 }
 
