@@ -206,6 +206,49 @@ TEST_CASE("a sphere sliding on a wall decelerates at mu g, then rolls at 5/7 of 
     CHECK(sim.particles().velocity[0].x == Approx(5.0 / 7.0 * v0).epsilon(2e-3));
 }
 
+// The walls list only the particles near them (issue 4: heap per particle); the lists must never
+// hide a contact, also when a wall is moved from outside the engine between steps.
+TEST_CASE("a wall lists only the particles near it and finds a punch moved onto a particle at once", "[dem][engine]") {
+    Material m = test::mcc();
+    m.rolling_friction = 0.0;
+    const double radius = 200e-6, overlap = 2e-6;
+    Particles p;
+    p.add({0.0, 0.0, radius - overlap}, radius, m.true_density);  // resting on the lower punch
+    p.add({0.0, 0.0, 10.0 * radius}, radius, m.true_density);     // in the middle of the die
+    p.add({0.0, 0.0, 20.0 * radius}, radius, m.true_density);     // the top one
+    EngineSettings es;
+    es.time_step = 0.05 * rayleigh_time(m, radius, 1.0);
+    es.gravity = {};
+    es.skin = 0.2 * radius;
+    es.normal_model = NormalModel::hertz;
+    DieWalls walls;
+    walls.die_radius = 10.0 * radius;
+    walls.upper_z = 40.0 * radius;
+    Simulation sim(m, es, walls, p);
+    CHECK(sim.wall_contacts(Wall::die).size() == 0);
+    REQUIRE(sim.wall_contacts(Wall::lower_punch).particle == std::vector<std::uint32_t>{0});
+    CHECK(sim.wall_contacts(Wall::upper_punch).size() == 0);
+    // Hertz against a rigid flat wall: F = (4/3) E* √R δ^{3/2}.
+    const contact::PairProperties wall = contact::particle_flat_wall(m, radius);
+    const double hertz = (4.0 / 3.0) * wall.effective_modulus * std::sqrt(radius) * overlap * std::sqrt(overlap);
+    CHECK(sim.wall_force(Wall::lower_punch) == Approx(hertz).epsilon(1e-12));
+    CHECK(sim.wall_normal_force(Wall::lower_punch, 0) == sim.wall_force(Wall::lower_punch));
+    CHECK(sim.wall_normal_force(Wall::die, 1) == 0.0);
+    CHECK(sim.wall_history(Wall::upper_punch, 2).empty());
+    // The punch jumps down onto the top particle, far more than a skin, with no step in between.
+    sim.walls().upper_z = 21.0 * radius - overlap;
+    sim.compute_forces();
+    CHECK(sim.wall_contacts(Wall::upper_punch).particle == std::vector<std::uint32_t>{2});
+    CHECK(sim.wall_force(Wall::upper_punch) == Approx(hertz).epsilon(1e-12));
+    // A wall switched off carries nothing; back on, the contact is there again.
+    sim.walls().enabled[static_cast<int>(Wall::upper_punch)] = false;
+    sim.compute_forces();
+    CHECK(sim.wall_force(Wall::upper_punch) == 0.0);
+    sim.walls().enabled[static_cast<int>(Wall::upper_punch)] = true;
+    sim.compute_forces();
+    CHECK(sim.wall_force(Wall::upper_punch) == Approx(hertz).epsilon(1e-12));
+}
+
 TEST_CASE("one and two threads give the same bed, bit for bit", "[dem][engine][threads]") {
     // A falling, colliding cloud in the die with friction, rolling and plasticity: every loop split
     // between the threads (parallel_threshold = 0), compared with one thread after 3000 steps.

@@ -112,6 +112,8 @@ DemCheckpoint sample_checkpoint() {
     s.pairs.normal_force = f.numbers(m);
     s.pairs.regime = f.regimes(m);
     for (auto& w : s.wall) {
+        w.particle.resize(n);
+        for (std::size_t i = 0; i < n; ++i) w.particle[i] = static_cast<std::uint32_t>(i);
         w.history.resize(n);
         for (auto& h : w.history) h = f.history();
         w.normal_force = f.numbers(n);

@@ -94,7 +94,7 @@ void check_bed_health(const Simulation& sim, double energy_supplied, double ener
             if (overlap > p.radius[i]) {
                 const WallGeometry g = wall_geometry(sim.walls(), wall, p.position[i], p.radius[i]);
                 throw overlap_failure(fmt::format("particle {} overlaps a wall", i), overlap, p.radius[i],
-                                      sim.wall_contacts(wall).normal_force[i], dot(p.velocity[i] - g.wall_velocity, g.normal),
+                                      sim.wall_normal_force(wall, i), dot(p.velocity[i] - g.wall_velocity, g.normal),
                                       p.mass[i]);
             }
         }

@@ -48,10 +48,10 @@ CollisionResult simulate_collision(const Material& material, const CollisionSpec
         return spec.against_wall ? sim.wall_overlap(Wall::lower_punch, 0) : sim.pair_overlap(0);
     };
     auto history_now = [&] {
-        return spec.against_wall ? sim.wall_contacts(Wall::lower_punch).history[0] : sim.pairs().history[0];
+        return spec.against_wall ? sim.wall_history(Wall::lower_punch, 0) : sim.pairs().history[0];
     };
     auto force_now = [&] {
-        return spec.against_wall ? sim.wall_contacts(Wall::lower_punch).normal_force[0] : sim.pairs().normal_force[0];
+        return spec.against_wall ? sim.wall_normal_force(Wall::lower_punch, 0) : sim.pairs().normal_force[0];
     };
     CollisionResult out;
     out.time_step = settings.time_step;

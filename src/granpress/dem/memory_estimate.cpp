@@ -13,8 +13,9 @@ double estimated_memory_bytes(long particle_count) {
     // std::vector grows by doubling: a store may hold up to twice what it uses.
     constexpr double growth = 2.0;
     constexpr double particle_bytes = 6 * sizeof(Vec3) + 4 * sizeof(double);  // fields + rebuild reference + stability
+    // A wall lists only the particles near it; as a bound, every particle listed by every wall.
     constexpr double wall_bytes =
-        wall_count * (sizeof(ContactHistory) + sizeof(double) + sizeof(contact::Regime));
+        wall_count * (sizeof(std::uint32_t) + sizeof(ContactHistory) + sizeof(double) + sizeof(contact::Regime));
     constexpr double pair_bytes = 2 * sizeof(std::uint32_t) + sizeof(ContactHistory) + 3 * sizeof(Vec3) +
                                   2 * sizeof(double) + sizeof(contact::Regime) + 2 * sizeof(std::uint32_t);
     // The neighbour search's temporaries (pair list, cell of each granule, members) and the

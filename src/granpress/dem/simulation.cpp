@@ -11,15 +11,6 @@
 #include "granpress/dem/neighbour_grid.hpp"
 
 namespace granpress::dem {
-namespace {
-
-void resize_walls(WallContacts& w, std::size_t n) {
-    w.history.assign(n, {});
-    w.normal_force.assign(n, 0.0);
-    w.regime.assign(n, contact::Regime::separated);
-}
-
-}  // namespace
 
 Simulation::Simulation(const Material& material, const EngineSettings& settings, const DieWalls& walls,
                        Particles particles)
@@ -28,26 +19,16 @@ Simulation::Simulation(const Material& material, const EngineSettings& settings,
     s_.walls = walls;
     s_.particles = std::move(particles);
     if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
-    for (auto& w : s_.wall) resize_walls(w, s_.particles.size());
     s_.stability_ratio.assign(s_.particles.size(), std::numeric_limits<double>::infinity());
-    derive_wall_remembers();
     rebuild_neighbours();
     compute_forces();
 }
 
+// The wall lists are made again from the state: which particles they hold is no result.
 Simulation::Simulation(const Material& material, SimulationState state)
     : material_(material), same_material_(material), s_(std::move(state)) {
     if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
-    derive_wall_remembers();
-}
-
-void Simulation::derive_wall_remembers() {
-    for (int wi = 0; wi < wall_count; ++wi) {
-        const auto& history = s_.wall[wi].history;
-        auto& remembers = wall_remembers_[wi];
-        remembers.resize(history.size());
-        for (std::size_t i = 0; i < history.size(); ++i) remembers[i] = !history[i].empty();
-    }
+    rebuild_wall_lists();
 }
 
 void Simulation::rebuild_neighbours() {
@@ -55,6 +36,56 @@ void Simulation::rebuild_neighbours() {
                      s_.particles.size());
     s_.position_at_rebuild = s_.particles.position;
     ++s_.rebuilds;
+    rebuild_wall_lists();
+}
+
+// A wall's list holds the particles whose surface is within two skins of it, and those that remember
+// a contact with it. Until the lists are made again, a particle moves at most one skin from where it
+// is now (half a skin from its position at the last neighbour rebuild, from which it may already be
+// half a skin away), and each wall at most half a skin (walls_moved). So no particle off a list can
+// touch its wall: the lists change which particles are looked at, never a result.
+void Simulation::rebuild_wall_lists() {
+    const auto& p = s_.particles;
+    const auto n = static_cast<std::uint32_t>(p.size());
+    const double reach = -2.0 * s_.settings.skin;
+    for (int wi = 0; wi < wall_count; ++wi) {
+        const Wall wall = static_cast<Wall>(wi);
+        WallContacts& old = s_.wall[wi];
+        auto keep = [&](std::uint32_t i, std::size_t o) {
+            if (o < old.size() && old.particle[o] == i &&
+                (!old.history[o].empty() || old.regime[o] != contact::Regime::separated))
+                return true;
+            return s_.walls.is_on(wall) && wall_geometry(s_.walls, wall, p.position[i], p.radius[i]).overlap > reach;
+        };
+        std::size_t count = 0;  // first counted, so that the lists hold exactly what they use
+        for (std::uint32_t i = 0, o = 0; i < n; ++i) {
+            count += keep(i, o);
+            o += o < old.size() && old.particle[o] == i;
+        }
+        WallContacts fresh;
+        fresh.particle.reserve(count);
+        fresh.history.reserve(count);
+        fresh.normal_force.reserve(count);
+        fresh.regime.reserve(count);
+        for (std::uint32_t i = 0, o = 0; i < n; ++i) {
+            const bool listed = o < old.size() && old.particle[o] == i;
+            if (keep(i, o)) {
+                fresh.particle.push_back(i);
+                fresh.history.push_back(listed ? old.history[o] : ContactHistory{});
+                fresh.normal_force.push_back(listed ? old.normal_force[o] : 0.0);
+                fresh.regime.push_back(listed ? old.regime[o] : contact::Regime::separated);
+            }
+            o += listed;
+        }
+        old = std::move(fresh);
+    }
+    walls_at_lists_ = s_.walls;
+}
+
+bool Simulation::walls_moved() const {
+    const DieWalls &now = s_.walls, &then = walls_at_lists_;
+    return now.enabled != then.enabled || now.die_radius != then.die_radius || now.lower_z != then.lower_z ||
+           !(std::abs(now.upper_z - then.upper_z) <= 0.5 * s_.settings.skin);
 }
 
 bool Simulation::threaded() const {
@@ -146,6 +177,13 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const double start = omp_get_wtime();
     const ThreadBalance::Range part = particle_balance_.range(thread, team, p.size());
+    // Each wall's entries for this thread's particles start here (the lists are in particle order).
+    std::array<std::size_t, wall_count> next{};
+    for (int wi = 0; wi < wall_count; ++wi) {
+        const auto& listed = s_.wall[wi].particle;
+        next[wi] = static_cast<std::size_t>(
+            std::lower_bound(listed.begin(), listed.end(), static_cast<std::uint32_t>(part.begin)) - listed.begin());
+    }
     // Wall laws depend only on the particle's radius: made when a particle touches a wall.
     for (long i = static_cast<long>(part.begin); i < static_cast<long>(part.end); ++i) {
         Vec3 force = p.mass[i] * s_.settings.gravity;
@@ -164,12 +202,15 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
         }
         for (int wi = 0; wi < wall_count; ++wi) {
             WallContacts& wc = s_.wall[wi];
+            if (next[wi] == wc.size() || wc.particle[next[wi]] != i) continue;  // off the list: apart, no history
+            const std::size_t k = next[wi]++;
             const Wall wall = static_cast<Wall>(wi);
-            std::uint8_t& remembers = wall_remembers_[wi][i];
+            ContactHistory& history = wc.history[k];
+            const bool remembers = !history.empty();
             auto clear = [&] {
-                if (wc.regime[i] == contact::Regime::separated) return;  // zero already (invariant)
-                wc.normal_force[i] = 0.0;
-                wc.regime[i] = contact::Regime::separated;
+                if (wc.regime[k] == contact::Regime::separated) return;  // zero already (invariant)
+                wc.normal_force[k] = 0.0;
+                wc.regime[k] = contact::Regime::separated;
             };
             if (!s_.walls.is_on(wall) || (!remembers && clearly_apart(s_.walls, wall, p.position[i], p.radius[i]))) {
                 clear();
@@ -180,7 +221,6 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
                 clear();
                 continue;
             }
-            ContactHistory& history = wc.history[i];
             ++local;
             const contact::PairProperties props = wall == Wall::die
                                                       ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
@@ -188,7 +228,6 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
             const contact::ContactLaw law = contact::make_contact_law(props, s_.settings.normal_model, material_.rolling);
             if (remembers && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap)) {
                 history = {};
-                remembers = 0;
                 clear();
                 continue;
             }
@@ -202,7 +241,6 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
             kin.slip_increment = (dv + lever * cross(p.angular_velocity[i], g.normal)) * dt;
             kin.relative_angular_velocity = p.angular_velocity[i];
             const ContactOutcome out = evaluate_contact(law, history, kin, p.mass[i], s_.settings.damping_ratio, dt);
-            remembers = !history.empty();
             if (out.regime == contact::Regime::separated) {
                 clear();
                 continue;
@@ -211,8 +249,8 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
             force += f;
             torque += lever * cross(g.normal, out.tangential_force) + out.rolling_torque;
             stiffness += out.bound_stiffness;
-            wc.normal_force[i] = out.normal_force;
-            wc.regime[i] = out.regime;
+            wc.normal_force[k] = out.normal_force;
+            wc.regime[k] = out.regime;
         }
         p.force[i] = force;
         p.torque[i] = torque;
@@ -233,21 +271,21 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
     }
 }
 
-// Serial sums in particle order: the same bits for every thread count. A particle off the wall
-// adds +0.0, which changes no sum (every normal force is ≥ 0 and the sum starts at +0.0): added
-// without a branch (off or on is unpredictable), the three walls' sums side by side, so that
-// their addition chains overlap.
+// Serial sums in particle order: the same bits for every thread count. A particle apart adds +0.0,
+// which changes no sum (every normal force is ≥ 0 and the sum starts at +0.0): added without a
+// branch (apart or not is unpredictable), and a particle off the list, which would add +0.0, not at all.
 void Simulation::sum_wall_forces() {
-    std::array<double, wall_count> sum{};
-    const std::size_t n = s_.particles.size();
-    for (std::size_t i = 0; i < n; ++i)
-        for (int wi = 0; wi < wall_count; ++wi) sum[wi] += s_.wall[wi].normal_force[i];
-    for (int wi = 0; wi < wall_count; ++wi) s_.wall_force[wi] = sum[wi];
+    for (int wi = 0; wi < wall_count; ++wi) {
+        double sum = 0.0;
+        for (double f : s_.wall[wi].normal_force) sum += f;
+        s_.wall_force[wi] = sum;
+    }
 }
 
 long Simulation::force_pass(bool kick) {
     long evaluations = 0, unstable = static_cast<long>(s_.particles.size());
     const int team = threaded() ? omp_get_max_threads() : 1;
+    if (walls_moved()) rebuild_wall_lists();
     pair_balance_.prepare(team);
     particle_balance_.prepare(team);
 #pragma omp parallel if (threaded())
@@ -280,9 +318,22 @@ double Simulation::wall_overlap(Wall w, std::size_t i) const {
 // The contact's tangential force is its spring, kept in the history (ContactOutcome::history).
 Vec3 Simulation::wall_contact_force(Wall w, std::size_t i) const {
     const WallContacts& wc = s_.wall[static_cast<int>(w)];
-    if (!s_.walls.is_on(w) || wc.regime[i] == contact::Regime::separated) return {};
+    const std::size_t k = wc.find(static_cast<std::uint32_t>(i));
+    if (!s_.walls.is_on(w) || k == wc.size() || wc.regime[k] == contact::Regime::separated) return {};
     const WallGeometry g = wall_geometry(s_.walls, w, s_.particles.position[i], s_.particles.radius[i]);
-    return wc.history[i].tangential.force - wc.normal_force[i] * g.normal;
+    return wc.history[k].tangential.force - wc.normal_force[k] * g.normal;
+}
+
+ContactHistory Simulation::wall_history(Wall w, std::size_t i) const {
+    const WallContacts& wc = s_.wall[static_cast<int>(w)];
+    const std::size_t k = wc.find(static_cast<std::uint32_t>(i));
+    return k == wc.size() ? ContactHistory{} : wc.history[k];
+}
+
+double Simulation::wall_normal_force(Wall w, std::size_t i) const {
+    const WallContacts& wc = s_.wall[static_cast<int>(w)];
+    const std::size_t k = wc.find(static_cast<std::uint32_t>(i));
+    return k == wc.size() ? 0.0 : wc.normal_force[k];
 }
 
 double Simulation::stable_time_step() const {
@@ -340,9 +391,7 @@ std::size_t Simulation::memory_bytes() const {
     const auto& p = s_.particles;
     std::size_t b = bytes(p.position) + bytes(p.velocity) + bytes(p.angular_velocity) + bytes(p.force) +
                     bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia);
-    for (const auto& w : s_.wall)
-        b += bytes(w.history) + bytes(w.normal_force) + bytes(w.regime);
-    for (const auto& r : wall_remembers_) b += bytes(r);
+    for (const auto& w : s_.wall) b += bytes(w.particle) + bytes(w.history) + bytes(w.normal_force) + bytes(w.regime);
     const auto& c = s_.pairs;
     b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.forces) + bytes(c.normal_force) +
          bytes(c.regime) + bytes(c.particle_offset) + bytes(c.particle_entry);
@@ -374,15 +423,16 @@ double Simulation::elastic_energy() const {
     for (int wi = 0; wi < wall_count; ++wi) {
         const Wall wall = static_cast<Wall>(wi);
         const WallContacts& wc = s_.wall[wi];
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (wc.regime[i] == contact::Regime::separated) continue;
+        for (std::size_t k = 0; k < wc.size(); ++k) {
+            if (wc.regime[k] == contact::Regime::separated) continue;
+            const std::uint32_t i = wc.particle[k];
             const contact::PairProperties props = wall == Wall::die
                                                       ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
                                                       : contact::particle_flat_wall(material_, p.radius[i]);
             const contact::NormalLaw law = contact::make_normal_law(props, s_.settings.normal_model);
             const double overlap = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]).overlap;
-            e += contact_elastic_energy(law, contact::normal_force_of(law, overlap, wc.history[i].normal, wc.regime[i]),
-                                        overlap, wc.history[i]);
+            e += contact_elastic_energy(law, contact::normal_force_of(law, overlap, wc.history[k].normal, wc.regime[k]),
+                                        overlap, wc.history[k]);
         }
     }
     return e;

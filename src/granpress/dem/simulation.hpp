@@ -52,6 +52,10 @@ public:
     // contact exerts on it (zero when apart).
     double wall_overlap(Wall w, std::size_t particle) const;
     Vec3 wall_contact_force(Wall w, std::size_t particle) const;
+    // A particle's contact with a wall as the last force evaluation left it: its history (empty
+    // when it has none) and normal force (0 when apart).
+    ContactHistory wall_history(Wall w, std::size_t particle) const;
+    double wall_normal_force(Wall w, std::size_t particle) const;
     // Work done by the upper punch on the bed since the start, J.
     double punch_work() const { return s_.punch_work; }
     // min_i 0.35 √(m_i / Σ_c (kn + 3.5 kt)) of the last force evaluation (∞ without contacts).
@@ -69,7 +73,10 @@ private:
     void evaluate_pairs(long& evaluations);
     void sum_particle_forces(bool kick, long& evaluations, long& unstable);
     void sum_wall_forces();
-    void derive_wall_remembers();  // wall_remembers_ from the wall histories
+    // Makes each wall's list again from the current positions and walls, keeping every history.
+    void rebuild_wall_lists();
+    // Whether the walls have changed since the lists were made by more than the lists allow.
+    bool walls_moved() const;
     // The forces of the current positions (pairs, then each particle's sum and walls) and, with
     // `kick`, the second half kick; returns the lowest particle violating the stability bound
     // (the particle count if none).
@@ -79,10 +86,9 @@ private:
     Material material_;
     contact::SameMaterialPairs same_material_;  // the pair properties of material_ with material_
     SimulationState s_;
-    // 1 where a wall contact's history is alive (!s_.wall[w].history[i].empty()): derived from the
-    // state, rebuilt by both constructors. Particles far from a wall with none are skipped without
-    // touching their 80-byte histories (a cache line each, three walls, every particle, every step).
-    std::array<std::vector<std::uint8_t>, wall_count> wall_remembers_;
+    // The walls when the wall lists were last made (not state: the lists are made again from any
+    // state, and which particles they hold changes no result).
+    DieWalls walls_at_lists_;
     // How the pair loop and the particle loop are split between the threads (not state: no result
     // depends on it).
     ThreadBalance pair_balance_, particle_balance_;

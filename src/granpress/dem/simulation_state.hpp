@@ -4,7 +4,9 @@
 // contacts, the Verlet reference positions and the counters. A Simulation made from a copy of it
 // continues with exactly the arithmetic of the one it was taken from (issue 7: checkpoints), so
 // nothing that the next step reads may live outside it. No I/O: io/ encodes it.
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "granpress/contact/contact_law.hpp"
@@ -29,13 +31,24 @@ struct EngineSettings {
     long parallel_threshold = 2048;
 };
 
-// Contact quantities of one sphere against one wall, per particle. The overlap, the force on the
-// particle and the elastic energy are not stored: Simulation::wall_overlap, wall_contact_force and
-// elastic_energy give them from the position and the history with the engine's own arithmetic.
+// The contacts of one wall: only the particles that can reach it before the lists are made again
+// (Simulation::rebuild_wall_lists) and those that remember a contact with it, in increasing particle
+// order. A dense bed has most particles far from every wall: per particle and wall this store held
+// 89 bytes, a quarter of the engine's heap (issue 4). The overlap, the force on the particle and the
+// elastic energy are not stored: Simulation::wall_overlap, wall_contact_force and elastic_energy give
+// them from the position and the history with the engine's own arithmetic.
 struct WallContacts {
+    std::vector<std::uint32_t> particle;  // increasing
     std::vector<ContactHistory> history;
-    std::vector<double> normal_force;   // pushes particle and wall apart
+    std::vector<double> normal_force;     // pushes particle and wall apart
     std::vector<contact::Regime> regime;
+
+    std::size_t size() const { return particle.size(); }
+    // The entry of particle i, or size() if it has none (then it is apart from the wall, with no history).
+    std::size_t find(std::uint32_t i) const {
+        const auto at = std::lower_bound(particle.begin(), particle.end(), i);
+        return at != particle.end() && *at == i ? static_cast<std::size_t>(at - particle.begin()) : size();
+    }
 };
 
 struct SimulationState {

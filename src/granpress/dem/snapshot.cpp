@@ -56,8 +56,9 @@ ParticleSnapshot take_particle_snapshot(const Simulation& sim) {
         const Wall wall = static_cast<Wall>(wi);
         if (!sim.walls().is_on(wall)) continue;
         const WallContacts& wc = sim.wall_contacts(wall);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!(wc.normal_force[i] > 0.0)) continue;
+        for (std::size_t k = 0; k < wc.size(); ++k) {
+            if (!(wc.normal_force[k] > 0.0)) continue;
+            const std::uint32_t i = wc.particle[k];
             const WallGeometry g = wall_geometry(sim.walls(), wall, p.position[i], p.radius[i]);
             s.max_overlap_ratio[i] = std::max(s.max_overlap_ratio[i], g.overlap / p.radius[i]);
             add_dyad(s.stress[i], sim.wall_contact_force(wall, i), (p.radius[i] - g.overlap) * g.normal, -1.0 / volume[i]);
@@ -94,8 +95,9 @@ std::vector<ContactRecord> contact_records(const Simulation& sim, const Referenc
         const Wall wall = static_cast<Wall>(wi);
         if (!sim.walls().is_on(wall)) continue;
         const WallContacts& wc = sim.wall_contacts(wall);
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (wc.history[i].empty()) continue;
+        for (std::size_t k = 0; k < wc.size(); ++k) {
+            if (wc.history[k].empty()) continue;
+            const std::uint32_t i = wc.particle[k];
             ContactRecord r;
             r.first = static_cast<long>(i);
             r.second = -1;
@@ -106,11 +108,11 @@ std::vector<ContactRecord> contact_records(const Simulation& sim, const Referenc
             r.initial_cos = std::abs(g0.normal.z);
             r.current_cos = std::abs(g.normal.z);
             r.overlap = g.overlap;
-            r.max_overlap = wc.history[i].normal.max_overlap;
-            r.normal_force = wc.normal_force[i];
+            r.max_overlap = wc.history[k].normal.max_overlap;
+            r.normal_force = wc.normal_force[k];
             const Vec3 f = sim.wall_contact_force(wall, i);
             r.tangential_force = norm(f - dot(f, g.normal) * g.normal);
-            r.regime = wc.regime[i];
+            r.regime = wc.regime[k];
             out.push_back(r);
         }
     }

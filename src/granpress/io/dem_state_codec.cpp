@@ -1,5 +1,10 @@
 #include "granpress/io/dem_state_codec.hpp"
 
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
 #include <fmt/format.h>
 
 namespace granpress::io {
@@ -14,8 +19,8 @@ static_assert(sizeof(dem::DieWalls) == 40);
 static_assert(sizeof(dem::Particles) == 8 * 24);
 static_assert(sizeof(dem::PairContacts) == 8 * 24);
 static_assert(sizeof(dem::PairForces) == 80);
-static_assert(sizeof(dem::WallContacts) == 3 * 24);
-static_assert(sizeof(dem::SimulationState) == 80 + 40 + 8 * 24 + 8 * 24 + 3 * 3 * 24 + 2 * 24 + 3 * 8 + 5 * 8);
+static_assert(sizeof(dem::WallContacts) == 4 * 24);
+static_assert(sizeof(dem::SimulationState) == 80 + 40 + 8 * 24 + 8 * 24 + 3 * 4 * 24 + 2 * 24 + 3 * 8 + 5 * 8);
 
 void put_regimes(ByteWriter& w, const std::vector<contact::Regime>& v) {
     put_seq(w, v, [](ByteWriter& o, contact::Regime g) { o.u8(static_cast<std::uint8_t>(g)); });
@@ -115,15 +120,44 @@ void get_pairs(ByteReader& r, dem::PairContacts& c) {
     get_indices(r, c.particle_entry);
 }
 
-void put_wall_contacts(ByteWriter& w, const dem::WallContacts& c) {
-    put_histories(w, c.history);
-    put_doubles(w, c.normal_force);
-    put_regimes(w, c.regime);
+// A wall's contacts are written per particle, as format 3 has always had them: a particle off the
+// wall's list as a contact that never was (an empty history, no force, apart).
+void put_wall_contacts(ByteWriter& w, const dem::WallContacts& c, std::size_t particle_count) {
+    std::vector<dem::ContactHistory> history(particle_count);
+    std::vector<double> normal_force(particle_count, 0.0);
+    std::vector<contact::Regime> regime(particle_count, contact::Regime::separated);
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        history[c.particle[k]] = c.history[k];
+        normal_force[c.particle[k]] = c.normal_force[k];
+        regime[c.particle[k]] = c.regime[k];
+    }
+    put_histories(w, history);
+    put_doubles(w, normal_force);
+    put_regimes(w, regime);
 }
-void get_wall_contacts(ByteReader& r, dem::WallContacts& c) {
-    get_histories(r, c.history);
-    get_doubles(r, c.normal_force);
-    get_regimes(r, c.regime);
+// Read per particle; the particles with anything but a contact that never was are listed (the
+// engine adds the ones near the wall: Simulation's constructor from a state).
+void get_wall_contacts(ByteReader& r, dem::WallContacts& c, std::size_t particle_count) {
+    std::vector<dem::ContactHistory> history;
+    std::vector<double> normal_force;
+    std::vector<contact::Regime> regime;
+    get_histories(r, history);
+    get_doubles(r, normal_force);
+    get_regimes(r, regime);
+    if (history.size() != particle_count || normal_force.size() != particle_count || regime.size() != particle_count)
+        r.fail(fmt::format("a wall's contacts have {}, {} and {} entries, expected {}", history.size(),
+                           normal_force.size(), regime.size(), particle_count));
+    const dem::ContactHistory never{};
+    c = {};
+    for (std::size_t i = 0; i < particle_count; ++i) {
+        const bool none = std::memcmp(&history[i], &never, sizeof never) == 0 &&
+                          std::bit_cast<std::uint64_t>(normal_force[i]) == 0 && regime[i] == contact::Regime::separated;
+        if (none) continue;
+        c.particle.push_back(static_cast<std::uint32_t>(i));
+        c.history.push_back(history[i]);
+        c.normal_force.push_back(normal_force[i]);
+        c.regime.push_back(regime[i]);
+    }
 }
 
 // A state whose sizes or indices disagree would index past its arrays in the next step.
@@ -139,11 +173,6 @@ void check_consistent(const ByteReader& r, const dem::SimulationState& s) {
     same(p.inertia.size(), n, "particle inertias");
     same(s.position_at_rebuild.size(), n, "the Verlet reference positions");
     same(s.stability_ratio.size(), n, "the stability ratios");
-    for (const auto& w : s.wall) {
-        same(w.history.size(), n, "a wall's histories");
-        same(w.normal_force.size(), n, "a wall's normal forces");
-        same(w.regime.size(), n, "a wall's regimes");
-    }
     const auto& c = s.pairs;
     const std::size_t m = c.first.size();
     same(c.second.size(), m, "the pair store's second particles");
@@ -185,7 +214,7 @@ void put(ByteWriter& w, const dem::SimulationState& s) {
     put(w, s.walls);
     put_particles(w, s.particles);
     put_pairs(w, s.pairs);
-    for (const auto& c : s.wall) put_wall_contacts(w, c);
+    for (const auto& c : s.wall) put_wall_contacts(w, c, s.particles.size());
     put_vec3s(w, s.position_at_rebuild);
     put_doubles(w, s.stability_ratio);
     for (double f : s.wall_force) w.f64(f);
@@ -201,7 +230,7 @@ void get(ByteReader& r, dem::SimulationState& s) {
     get(r, s.walls);
     get_particles(r, s.particles);
     get_pairs(r, s.pairs);
-    for (auto& c : s.wall) get_wall_contacts(r, c);
+    for (auto& c : s.wall) get_wall_contacts(r, c, s.particles.size());
     get_vec3s(r, s.position_at_rebuild);
     get_doubles(r, s.stability_ratio);
     for (double& f : s.wall_force) f = r.f64();
