@@ -1,5 +1,6 @@
 // The engine's cheap skip test for walls against the geometry it stands in for: clearly_apart may
-// say "apart" only where wall_geometry's overlap is ≤ 0, and must say it for spheres well inside.
+// say "apart" only where wall_geometry's overlap is ≤ −gap, and must say it for spheres well inside.
+// The step asks it with gap 0; the wall lists with gap two skins.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -10,7 +11,8 @@
 using namespace granpress;
 using namespace granpress::dem;
 
-TEST_CASE("clearly_apart never skips a sphere that touches a wall", "[dem][walls]") {
+TEST_CASE("clearly_apart never skips a sphere that touches a wall, or comes within the gap of it", "[dem][walls]") {
+    const double gap = GENERATE(0.0, 40e-6);
     DieWalls walls;
     walls.die_radius = 5e-3;
     walls.lower_z = 0.0;
@@ -24,15 +26,15 @@ TEST_CASE("clearly_apart never skips a sphere that touches a wall", "[dem][walls
         // rounding of it: r = Rd − R (1 ± 1e-15 ..) and z = R (1 ± ..).
         const double angle = 2.0 * std::acos(-1.0) * unit(rng);
         const double near = k % 2 == 0 ? 2e-6 * (unit(rng) - 0.5) : 1e-18 * (unit(rng) - 0.5);
-        const double r = k % 3 == 0 ? (walls.die_radius - radius) * unit(rng) : walls.die_radius - radius + near;
-        const double z = k % 3 == 1 ? radius + near : k % 3 == 2 ? walls.upper_z - radius + near : 2e-3;
+        const double r = k % 3 == 0 ? (walls.die_radius - radius) * unit(rng) : walls.die_radius - radius - gap + near;
+        const double z = k % 3 == 1 ? radius + gap + near : k % 3 == 2 ? walls.upper_z - radius - gap + near : 2e-3;
         const Vec3 x{r * std::cos(angle), r * std::sin(angle), z};
         for (const Wall w : {Wall::die, Wall::lower_punch, Wall::upper_punch}) {
             const double overlap = wall_geometry(walls, w, x, radius).overlap;
-            if (clearly_apart(walls, w, x, radius)) REQUIRE(overlap <= 0.0);
-            if (w == Wall::die && overlap < -1e-6) {
+            if (clearly_apart(walls, w, x, radius, gap)) REQUIRE(overlap <= -gap);
+            if (w == Wall::die && overlap < -gap - 1e-6) {
                 ++inside;
-                skipped_inside += clearly_apart(walls, w, x, radius);
+                skipped_inside += clearly_apart(walls, w, x, radius, gap);
             }
         }
     }

@@ -47,7 +47,7 @@ void Simulation::rebuild_neighbours() {
 void Simulation::rebuild_wall_lists() {
     const auto& p = s_.particles;
     const auto n = static_cast<std::uint32_t>(p.size());
-    const double reach = -2.0 * s_.settings.skin;
+    const double reach = 2.0 * s_.settings.skin;
     for (int wi = 0; wi < wall_count; ++wi) {
         const Wall wall = static_cast<Wall>(wi);
         WallContacts& old = s_.wall[wi];
@@ -55,7 +55,7 @@ void Simulation::rebuild_wall_lists() {
             if (o < old.size() && old.particle[o] == i &&
                 (!old.history[o].empty() || old.regime[o] != contact::Regime::separated))
                 return true;
-            return s_.walls.is_on(wall) && wall_geometry(s_.walls, wall, p.position[i], p.radius[i]).overlap > reach;
+            return s_.walls.is_on(wall) && !clearly_apart(s_.walls, wall, p.position[i], p.radius[i], reach);
         };
         std::size_t count = 0;  // first counted, so that the lists hold exactly what they use
         for (std::uint32_t i = 0, o = 0; i < n; ++i) {
