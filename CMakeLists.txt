@@ -42,6 +42,9 @@ if(NOT GNUPLOT_EXECUTABLE)
 endif()
 
 set(granpress_warnings -Wall -Wextra -Wpedantic)
+# sqrt without the errno path: nothing reads errno, and the root becomes one instruction that the
+# compiler may also vectorise. The same results (IEEE sqrt is correctly rounded either way).
+add_compile_options(-fno-math-errno)
 if(GRANPRESS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # GCC 12 reports false positives inside libstdc++'s <regex> (used by CLI11) under ASan.

@@ -85,7 +85,8 @@ inline constexpr double sphere_rotation_factor = 3.5;
                                                                     k.slip_increment, s.contact_radius, s.force);
     out.tangential_force = t.force;
     out.sliding = t.sliding;
-    history.tangential = t.history;
+    history.tangential.force = t.force;
+    history.tangential.stiffness = t.history.stiffness;
     if (law.rolling.friction > 0.0) {
         const contact::RollingState r = contact::evaluate_rolling(law.rolling, history.rolling, k.normal,
                                                                   k.relative_angular_velocity,

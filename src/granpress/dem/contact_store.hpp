@@ -3,6 +3,7 @@
 // (i, j), each with its history and the outcome of the last force evaluation. Rebuilding the
 // candidate list merges the old histories in; a history is dropped only by the physical rule of
 // DESIGN 1.2 (surfaces apart by more than g_hist), never because a pair left the skin.
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -15,7 +16,7 @@ namespace granpress::dem {
 // or two cache lines per contact instead of one per array.
 struct PairForces {
     Vec3 on_first;          // force on the first particle (the second gets −F)
-    Vec3 torque_on_first, torque_on_second;
+    std::array<Vec3, 2> torque;  // [0] on the first particle, [1] on the second: indexed, not branched on
     double bound_stiffness = 0.0;  // kn,el + 3.5 kt (DESIGN 1.7)
 };
 

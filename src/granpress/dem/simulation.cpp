@@ -151,8 +151,8 @@ void Simulation::evaluate_pairs(long& evaluations) {
             continue;
         }
         const Vec3 spin = cross(normal, out.tangential_force);
-        c.forces[k] = {out.force_on_first(normal), lever_i * spin + out.rolling_torque,
-                       lever_j * spin - out.rolling_torque, out.bound_stiffness};
+        c.forces[k] = {out.force_on_first(normal), {lever_i * spin + out.rolling_torque, lever_j * spin - out.rolling_torque},
+                       out.bound_stiffness};
         c.normal_force[k] = out.normal_force;
         c.regime[k] = out.regime;
     }
@@ -191,13 +191,16 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
         double stiffness = 0.0;
         // Without branches: about half the candidates are apart, unpredictably, and a pair apart
         // holds +0.0 forces (the invariant of evaluate_pairs), which change no sum that starts at
-        // +0.0 (round to nearest never makes −0.0 from it): the same bits as skipping them.
+        // +0.0 (round to nearest never makes −0.0 from it): the same bits as skipping them. Which
+        // end of its pair a particle is, is as unpredictable: the end indexes the sign and the
+        // torque (F·(−1) is −F exactly) instead of choosing between them.
+        constexpr double sign_of_end[2] = {1.0, -1.0};
         for (std::uint32_t e = c.particle_offset[i]; e < c.particle_offset[i + 1]; ++e) {
             const std::uint32_t entry = c.particle_entry[e];
             const PairForces& f = c.forces[entry >> 1];
-            const bool first = entry & 1u;
-            force += first ? f.on_first : -f.on_first;
-            torque += first ? f.torque_on_first : f.torque_on_second;
+            const std::uint32_t end = ~entry & 1u;  // 0: the first particle, 1: the second
+            force += f.on_first * sign_of_end[end];
+            torque += f.torque[end];
             stiffness += f.bound_stiffness;
         }
         for (int wi = 0; wi < wall_count; ++wi) {

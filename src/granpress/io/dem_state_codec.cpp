@@ -53,15 +53,15 @@ void get_histories(ByteReader& r, std::vector<dem::ContactHistory>& v) { get_seq
 
 void put_pair_forces(ByteWriter& w, const dem::PairForces& f) {
     put_vec3(w, f.on_first);
-    put_vec3(w, f.torque_on_first);
-    put_vec3(w, f.torque_on_second);
+    put_vec3(w, f.torque[0]);
+    put_vec3(w, f.torque[1]);
     w.f64(f.bound_stiffness);
 }
 dem::PairForces get_pair_forces(ByteReader& r) {
     dem::PairForces f;
     f.on_first = get_vec3(r);
-    f.torque_on_first = get_vec3(r);
-    f.torque_on_second = get_vec3(r);
+    f.torque[0] = get_vec3(r);
+    f.torque[1] = get_vec3(r);
     f.bound_stiffness = r.f64();
     return f;
 }
