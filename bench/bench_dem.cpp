@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "granpress/core/heap_reuse.hpp"
 #include "granpress/dem/filling.hpp"
 #include "granpress/dem/simulation.hpp"
 #include "granpress/dem/time_step.hpp"
@@ -222,4 +223,12 @@ BENCHMARK(BM_lammps_reference_bed)->Arg(2000)->UseManualTime()->Iterations(1)->U
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// As the granpress program runs (cli/main.cpp): the rebuilds' freed blocks stay in the process.
+int main(int argc, char** argv) {
+    granpress::reuse_freed_heap();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

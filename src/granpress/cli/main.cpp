@@ -8,6 +8,7 @@
 
 #include "granpress/cli/common.hpp"
 #include "granpress/core/error.hpp"
+#include "granpress/core/heap_reuse.hpp"
 #include "granpress/core/memory_budget.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
                  ": pressure–density curves of granule beds in a die (effective medium and DEM)"};
     app.require_subcommand(1);
     set_memory_budget(available_memory_bytes());
+    reuse_freed_heap();
     app.set_version_flag("--version", GRANPRESS_VERSION);
     cli::commands::add_contact(app);
     cli::commands::add_curve(app);
