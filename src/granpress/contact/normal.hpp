@@ -104,13 +104,18 @@ inline NormalState on_branch(const NormalLaw& law, const UnloadingBranch& b, dou
 template <bool update_history = true, class CapBranch>
 inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const NormalHistory& history, CapBranch&& cap) {
     NormalHistory h = history;
-    if (overlap > h.max_overlap) {  // virgin loading, or reloading past δm
-        if constexpr (update_history) h.max_overlap = overlap;
-        if (overlap <= law.yield_overlap) {  // seed eq. 1
-            const double a = std::sqrt(law.effective_radius * overlap);
-            const double stiffness = 2.0 * law.effective_modulus * a;
-            return {(2.0 / 3.0) * stiffness * overlap, stiffness, a, Regime::elastic, h};
-        }
+    const bool loading = overlap > h.max_overlap;  // virgin loading, or reloading past δm
+    const double reached = loading ? overlap : h.max_overlap;
+    if constexpr (update_history) h.max_overlap = reached;
+    // Never past δy: the Hertz branch, loading or not (seed eq. 1). Decided before the direction,
+    // which in a ringing bed is a coin toss; a law that never yields (Hertz) then never branches on it.
+    if (reached <= law.yield_overlap) {
+        if (overlap <= 0.0) return {0.0, 0.0, 0.0, Regime::separated, h};
+        const double a = std::sqrt(law.effective_radius * overlap);
+        const double stiffness = 2.0 * law.effective_modulus * a;
+        return {(2.0 / 3.0) * stiffness * overlap, stiffness, a, Regime::elastic, h};
+    }
+    if (loading) {
         if (overlap <= law.max_plastic_overlap) {  // seed eq. 3
             if constexpr (update_history) h.branch = unloading_branch(law, overlap);
             return {law.yield_force + law.plastic_stiffness * (overlap - law.yield_overlap),
@@ -119,12 +124,6 @@ inline NormalState evaluate_normal(const NormalLaw& law, double overlap, const N
         const UnloadingBranch capped = cap();  // past δe: the unloading law of δe for loading too (seed §2.2)
         if constexpr (update_history) h.branch = capped;
         return detail::on_branch(law, capped, overlap, Regime::capped, h);
-    }
-    if (overlap <= 0.0 && h.max_overlap <= law.yield_overlap) return {0.0, 0.0, 0.0, Regime::separated, h};
-    if (h.max_overlap <= law.yield_overlap) {
-        const double a = std::sqrt(law.effective_radius * overlap);
-        const double stiffness = 2.0 * law.effective_modulus * a;
-        return {(2.0 / 3.0) * stiffness * overlap, stiffness, a, Regime::elastic, h};
     }
     const Regime regime = h.max_overlap >= law.max_plastic_overlap ? Regime::capped : Regime::unloading;
     return detail::on_branch(law, h.branch, overlap, regime, h);
