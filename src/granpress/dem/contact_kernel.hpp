@@ -85,6 +85,8 @@ inline constexpr double sphere_rotation_factor = 3.5;
                                                                     k.slip_increment, s.contact_radius, s.force);
     out.tangential_force = t.force;
     out.sliding = t.sliding;
+    // Field by field: copied whole, the spring went through the stack and was read back in 16-byte
+    // halves of 8-byte stores (failed store forwarding, ~15 % of the engine's pair loop).
     history.tangential.force = t.force;
     history.tangential.stiffness = t.history.stiffness;
     if (law.rolling.friction > 0.0) {
