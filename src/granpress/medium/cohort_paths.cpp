@@ -3,49 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "granpress/core/error.hpp"
+#include "granpress/medium/event_crossing.hpp"
 #include "granpress/medium/kinematics.hpp"
 
 namespace granpress::medium {
 namespace {
 
 constexpr double none = std::numeric_limits<double>::quiet_NaN();
-
-// The event on (a, b]: g(b) > 0 is the event side, and g ≤ 0 just after a (a mode switch, where
-// g(a) = 0, or a stretch where no event was due). Every event function here is monotone or unimodal
-// between breakpoints (DESIGN 1.6 kinematics: tan θ and kn/kt are monotone in λ within a branch), so
-// this one sign change is the root. Illinois steps with a bisection whenever two steps have not halved
-// the bracket (g ∝ (δ − δp)^{3/2} just after first touch makes plain regula falsi creep), never leaving
-// the bracket. Returns the first stretch found on the event side: the event is certain there.
-template <class G>
-double first_crossing(G&& g, double a, double b, double gb) {
-    double ga = std::min(g(a), 0.0);
-    int side = 0;
-    double width = std::abs(b - a);
-    for (int it = 0; it < 400 && std::abs(b - a) > 1e-15 * std::max(1.0, std::abs(b)); ++it) {
-        const bool bisect = ga == 0.0 || (it % 2 == 1 && std::abs(b - a) > 0.5 * width);
-        if (it % 2 == 1) width = std::abs(b - a);
-        double c = bisect ? 0.5 * (a + b) : (a * gb - b * ga) / (gb - ga);
-        if (!((c - a) * (c - b) < 0.0)) c = 0.5 * (a + b);
-        if (c == a || c == b) break;
-        const double gc = g(c);
-        if (gc > 0.0) {
-            b = c;
-            gb = gc;
-            if (side == -1) ga *= 0.5;
-            side = -1;
-        } else {
-            a = c;
-            ga = std::min(gc, 0.0);
-            if (side == 1) gb *= 0.5;
-            side = 1;
-        }
-    }
-    return b;
-}
 
 double sign_of(TangentialMode m) { return m == TangentialMode::slip_backward ? -1.0 : 1.0; }
 
@@ -171,6 +140,13 @@ bool CohortPaths::find_event(std::size_t k, double end, const CohortPoint& at_en
     auto limit = [&](const CohortPoint& p) {
         return direction_ < 0.0 ? q.friction * p.normal.force : q.limit_per_overlap * (p.overlap - q.touching);
     };
+    // Their slopes in λ: the stick rates dT = −kt du, dξ = −du (DESIGN 1.4), and dFn = kn dδ.
+    auto stick_rate = [&](const CohortPoint& p) {
+        return direction_ < 0.0 ? -p.tangential_stiffness * p.slip_rate : -p.slip_rate;
+    };
+    auto limit_rate = [&](const CohortPoint& p) {
+        return direction_ < 0.0 ? q.friction * p.normal.stiffness * p.overlap_rate : q.limit_per_overlap * p.overlap_rate;
+    };
     const double value = stick_value(k, s, end, at_end.overlap), bound = limit(at_end);
     value_at_end = value;
     double best = none;
@@ -180,9 +156,10 @@ bool CohortPaths::find_event(std::size_t k, double end, const CohortPoint& at_en
         if (!(g_end > 0.0)) continue;
         auto g = [&](double l) {
             const CohortPoint p = evaluate(k, l);
-            return side * stick_value(k, s, l, p.overlap) - limit(p);
+            return std::pair{side * stick_value(k, s, l, p.overlap) - limit(p), side * stick_rate(p) - limit_rate(p)};
         };
-        const double root = first_crossing(g, left, end, g_end);
+        const double root =
+            first_crossing_newton(g, left, end, g_end, side * stick_rate(at_end) - limit_rate(at_end));
         if (std::isnan(best) || direction_ * (root - best) < 0.0) {
             best = root;
             forward = side > 0.0;
