@@ -40,6 +40,8 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
     checkpoint_count_.assign(n, 0);
     full_.assign(static_cast<std::size_t>(problem.size()), 0.0);
     orientations_.resize(model.orientation_cosines.size());
+    node_points_.resize(model.orientation_cosines.size());
+    previous_points_.resize(model.orientation_cosines.size());
     // Events in one scan interval are few (a cohort switches at most a few times in it): room for
     // two per cohort keeps advance() allocation-free.
     checkpoints_.reserve(2 * n + 16);
@@ -73,6 +75,17 @@ double CohortPaths::stick_value(std::size_t k, const State& s, double stretch, d
     if (stretch == s.stretch) return s.value;
     return direction_ < 0.0 ? s.value + loading_increment(k, s, stretch, overlap)
                             : s.value - unloading_decrement(k, s.stretch, stretch);
+}
+
+// On unloading the end of the increment is the node's, whose s(λ, c) the sweep has at hand, and so is
+// its start when that is the node before: the same doubles as stick_value without two roots.
+double CohortPaths::node_stick_value(std::size_t k, const State& s, double to, double overlap) const {
+    if (direction_ < 0.0 || s.stretch == to) return stick_value(k, s, to, overlap);
+    const CohortGeometry& g = geometry_[k];
+    const std::size_t j = static_cast<std::size_t>(terms_[k].cohort->orientation);
+    const double from_factor =
+        s.stretch == previous_points_stretch_ ? previous_points_[j].factor : stretch_factor(s.stretch, g.cosine);
+    return s.value - tangential_displacement_change(g, s.stretch, from_factor, to, node_points_[j].factor);
 }
 
 double CohortPaths::tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const {
@@ -268,7 +281,7 @@ void CohortPaths::advance_cohort(std::size_t k, double to, const CohortPoint& at
         tangential = sign * q.friction * at_to.normal.force;
         return true;
     }
-    const double value = stick_value(k, s, to, at_to.overlap);
+    const double value = node_stick_value(k, s, to, at_to.overlap);
     const double limit = direction_ < 0.0 ? q.friction * at_to.normal.force : q.limit_per_overlap * (at_to.overlap - q.touching);
     if (value > limit || value < -limit) return false;
     s.value = value;
@@ -289,7 +302,10 @@ BedSample CohortPaths::advance(double stretch) {
     double active = 0.0;
     checkpoints_.clear();
     const double min_stretch = std::min(min_stretch_, stretch);
-    orientation_points(model_, stretch, orientations_);
+    std::swap(node_points_, previous_points_);
+    previous_points_stretch_ = node_points_stretch_;
+    orientation_points(model_, stretch, node_points_);
+    node_points_stretch_ = stretch;
     for (std::size_t k = 0; k < state_.size(); ++k) {
         start_[k] = state_[k];
         first_checkpoint_[k] = static_cast<std::uint32_t>(checkpoints_.size());
@@ -307,7 +323,7 @@ BedSample CohortPaths::advance(double stretch) {
             out.stress.fraction_separated += c.weight;
             continue;
         }
-        const CohortPoint p = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
+        const CohortPoint p = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), node_points_[c.orientation]);
         ++advances_;
         double t = 0.0;
         if (frictional_ && !settle(k, stretch, p, t)) {

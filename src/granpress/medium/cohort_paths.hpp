@@ -77,6 +77,8 @@ private:
     double stick_value(std::size_t k, const State& s, double stretch) const {
         return stick_value(k, s, stretch, cohort_overlap(geometry_[k], stretch));
     }
+    // stick_value at the node advance() is sweeping to (its orientation points, node_points_).
+    double node_stick_value(std::size_t k, const State& s, double to, double overlap) const;
     double tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const;
     const State& state_at(std::size_t k, double stretch) const;
     void advance_cohort(std::size_t k, double to, const CohortPoint& at_to);
@@ -106,8 +108,12 @@ private:
     std::vector<std::uint32_t> first_checkpoint_, checkpoint_count_;
     std::vector<double> full_;  // a full-length problem state for the problem's per-cohort decisions
     std::vector<double> breakpoints_ahead_;
-    // The orientation nodes at the stretch of the sweep in progress (advance, bed_at): scratch.
+    // The orientation nodes at the stretch of the sweep in progress (bed_at): scratch.
     mutable std::vector<OrientationPoint> orientations_;
+    // Those of advance()'s last two nodes, and the stretches they are at (NaN: none yet).
+    std::vector<OrientationPoint> node_points_, previous_points_;
+    double node_points_stretch_ = std::numeric_limits<double>::quiet_NaN();
+    double previous_points_stretch_ = std::numeric_limits<double>::quiet_NaN();
     long advances_ = 0, events_ = 0, breakpoints_ = 0;
     mutable long evaluations_ = 0;
 };
