@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include <gsl/gsl_errno.h>
@@ -116,4 +117,33 @@ TEST_CASE("loading: the stick increment in w = √(δ − δ0) is at rounding ac
     // Measured: ≤ 1e-12 (≤ 6e-13 on scan-interval spans); 5e-11 for the first-touch increment of the
     // most lateral pair (c = 0.0014, 2e-9 N), where the reference itself loses digits.
     CHECK(worst < 1e-10);
+}
+
+TEST_CASE("loading quadrature: the packed node pairs and end roots are the scalar doubles", "[medium][stick]") {
+    // symmetric_pair and roots_above take two nodes in one SSE2 root and division: IEEE, so the same
+    // doubles as tangent_at_overlap and std::sqrt node by node (the curves are cmp-identical with them).
+    std::vector<double> cosines{1e-3, 0.05, 0.3, 0.7, 0.999999};
+    long mismatches = 0, cases = 0;
+    for (const double c : cosines) {
+        for (const double gap : {0.0, 2e-6, 4e-5}) {
+            const CohortGeometry g = cohort_geometry(4e-4, 4e-4 + gap, c);
+            for (const double touching : {0.0, 1e-7, 3e-6}) {
+                for (int i = 1; i <= 40; ++i) {
+                    const double mid = 1e-5 * i * (1.0 + 0.37 * std::sin(i)), offset = 0.3 * mid * std::cos(0.7 * i);
+                    auto f = [&](double w) { return w * w * tangent_at_overlap(g, touching + w * w); };
+                    const double scalar = f(mid - offset) + f(mid + offset);
+                    const double packed = detail::symmetric_pair(g, touching, mid, offset);
+                    const double from = touching + (i % 3 == 0 ? -1e-9 : 1e-9) * i, to = from + 1e-8 * i;
+                    const auto [w1, w2] = detail::roots_above(touching, from, to);
+                    const bool same = std::memcmp(&scalar, &packed, sizeof scalar) == 0 &&
+                                      w1 == std::sqrt(std::max(0.0, from - touching)) &&
+                                      w2 == std::sqrt(std::max(0.0, to - touching));
+                    mismatches += same ? 0 : 1;
+                    ++cases;
+                }
+            }
+        }
+    }
+    CHECK(cases == 1800);
+    CHECK(mismatches == 0);
 }

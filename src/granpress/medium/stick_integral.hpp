@@ -11,6 +11,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "granpress/contact/normal.hpp"
 #include "granpress/medium/kinematics.hpp"
@@ -72,6 +76,39 @@ inline constexpr double gl6_weight[3] = {0.4679139345726910473898703, 0.36076157
                                          0.1713244923791703450402961};
 inline constexpr double gl3_node = 0.7745966692414833770358531, gl3_weight = 5.0 / 9.0, gl3_centre_weight = 8.0 / 9.0;
 
+#if defined(__SSE2__)
+// The integrand at the two nodes mid ∓ offset of a symmetric pair, in one packed root and division
+// (SSE2 is IEEE: the same doubles as tangent_at_overlap at each node), and their sum in that order.
+inline double symmetric_pair(const CohortGeometry& g, double touching, double mid, double offset) {
+    const __m128d w = _mm_set_pd(mid + offset, mid - offset);  // lanes: [0] mid − offset, [1] mid + offset
+    const __m128d w2 = _mm_mul_pd(w, w);
+    const __m128d one_minus_s =
+        _mm_mul_pd(_mm_add_pd(_mm_set1_pd(g.initial_gap), _mm_add_pd(_mm_set1_pd(touching), w2)),
+                   _mm_set1_pd(g.inverse_distance));
+    const __m128d stretch2 = _mm_sub_pd(
+        _mm_set1_pd(1.0),
+        _mm_mul_pd(_mm_mul_pd(one_minus_s, _mm_sub_pd(_mm_set1_pd(2.0), one_minus_s)), _mm_set1_pd(g.inverse_cosine2)));
+    // std::max(x, m) = m > x ? m : x, as _mm_max_pd(m, x) (a NaN x comes through in both).
+    const __m128d floor = _mm_max_pd(_mm_set1_pd(std::numeric_limits<double>::min()), stretch2);
+    const __m128d f = _mm_mul_pd(w2, _mm_div_pd(_mm_set1_pd(g.initial_tangent), _mm_sqrt_pd(floor)));
+    return _mm_cvtsd_f64(f) + _mm_cvtsd_f64(_mm_unpackhi_pd(f, f));
+}
+// √max(0, x − touching) of both ends in one packed root: std::max(0, v) = 0 < v ? v : 0 is
+// _mm_max_pd(v, 0) (a NaN gives 0 in both).
+inline std::pair<double, double> roots_above(double touching, double from, double to) {
+    const __m128d w = _mm_sqrt_pd(_mm_max_pd(_mm_set_pd(to - touching, from - touching), _mm_setzero_pd()));
+    return {_mm_cvtsd_f64(w), _mm_cvtsd_f64(_mm_unpackhi_pd(w, w))};
+}
+#else
+inline std::pair<double, double> roots_above(double touching, double from, double to) {
+    return {std::sqrt(std::max(0.0, from - touching)), std::sqrt(std::max(0.0, to - touching))};
+}
+inline double symmetric_pair(const CohortGeometry& g, double touching, double mid, double offset) {
+    auto f = [&](double w) { return w * w * tangent_at_overlap(g, touching + w * w); };
+    return f(mid - offset) + f(mid + offset);
+}
+#endif
+
 // ∫ kt tan θ dδ from δ1 to δ2 on one contact-radius form a = √(radius (δ − δ0)), in w = √(δ − δ0);
 // `root_radius` = √radius.
 // The integrand w² tan θ(δ0 + w²) is analytic in w out to |w| ~ √(r c² λ²/2), far beyond one panel:
@@ -80,19 +117,20 @@ inline constexpr double gl3_node = 0.7745966692414833770358531, gl3_weight = 5.0
 // (≤ 1e-12 measured), halve the cost for the cohorts that stick for many intervals.
 inline double stick_piece(const CohortGeometry& g, double stiffness_per_radius, double root_radius, double touching,
                           double from, double to, int panels, long& evaluations) {
-    const double w1 = std::sqrt(std::max(0.0, from - touching)), w2 = std::sqrt(std::max(0.0, to - touching));
+    const auto [w1, w2] = roots_above(touching, from, to);
     if (!(w2 > w1)) return 0.0;
-    const double h = (w2 - w1) / panels, half = 0.5 * h;
-    auto f = [&](double w) { return w * w * tangent_at_overlap(g, touching + w * w); };
+    // One panel is the common case (a scan interval): no division on the path to every node.
+    const double h = panels == 1 ? w2 - w1 : (w2 - w1) / panels, half = 0.5 * h;
     double sum = 0.0;
     for (int p = 0; p < panels; ++p) {
         const double mid = w1 + (p + 0.5) * h;
         if (mid - half >= 16.0 * h) {
-            sum += gl3_centre_weight * f(mid) + gl3_weight * (f(mid - half * gl3_node) + f(mid + half * gl3_node));
+            sum += gl3_centre_weight * (mid * mid * tangent_at_overlap(g, touching + mid * mid)) +
+                   gl3_weight * symmetric_pair(g, touching, mid, half * gl3_node);
             evaluations += 3;
             continue;
         }
-        for (int i = 0; i < 3; ++i) sum += gl6_weight[i] * (f(mid - half * gl6_node[i]) + f(mid + half * gl6_node[i]));
+        for (int i = 0; i < 3; ++i) sum += gl6_weight[i] * symmetric_pair(g, touching, mid, half * gl6_node[i]);
         evaluations += 6;
     }
     return 2.0 * stiffness_per_radius * root_radius * half * sum;
