@@ -96,6 +96,12 @@ bool Simulation::threaded() const {
 // writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
 // regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
 // but its overlap.
+// Inline: the wall loop of sum_particle_forces calls it per contact and step.
+inline contact::PairProperties Simulation::wall_pair(Wall wall, double radius) const {
+    return wall == Wall::die ? contact::particle_die_wall(material_, radius, s_.walls.die_radius)
+                             : contact::particle_flat_wall(material_, radius);
+}
+
 void Simulation::evaluate_pairs(long& evaluations) {
     PairContacts& c = s_.pairs;
     const double dt = s_.settings.time_step;
@@ -225,10 +231,8 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
                 continue;
             }
             ++local;
-            const contact::PairProperties props = wall == Wall::die
-                                                      ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
-                                                      : contact::particle_flat_wall(material_, p.radius[i]);
-            const contact::ContactLaw law = contact::make_contact_law(props, s_.settings.normal_model, material_.rolling);
+            const contact::ContactLaw law =
+                contact::make_contact_law(wall_pair(wall, p.radius[i]), s_.settings.normal_model, material_.rolling);
             if (remembers && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap)) {
                 history = {};
                 clear();
@@ -429,10 +433,7 @@ double Simulation::elastic_energy() const {
         for (std::size_t k = 0; k < wc.size(); ++k) {
             if (wc.regime[k] == contact::Regime::separated) continue;
             const std::uint32_t i = wc.particle[k];
-            const contact::PairProperties props = wall == Wall::die
-                                                      ? contact::particle_die_wall(material_, p.radius[i], s_.walls.die_radius)
-                                                      : contact::particle_flat_wall(material_, p.radius[i]);
-            const contact::NormalLaw law = contact::make_normal_law(props, s_.settings.normal_model);
+            const contact::NormalLaw law = contact::make_normal_law(wall_pair(wall, p.radius[i]), s_.settings.normal_model);
             const double overlap = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]).overlap;
             e += contact_elastic_energy(law, contact::normal_force_of(law, overlap, wc.history[k].normal, wc.regime[k]),
                                         overlap, wc.history[k]);

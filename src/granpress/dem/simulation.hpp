@@ -70,6 +70,8 @@ public:
 
 private:
     bool threaded() const;  // split the loops between the OpenMP threads
+    // A granule of `radius` against `wall`: the flat punches or the concave die wall (DESIGN 1.1).
+    [[gnu::always_inline]] contact::PairProperties wall_pair(Wall wall, double radius) const;
     void evaluate_pairs(long& evaluations);
     void sum_particle_forces(bool kick, long& evaluations, long& unstable);
     void sum_wall_forces();
