@@ -92,16 +92,16 @@ bool Simulation::threaded() const {
     return static_cast<long>(s_.particles.size()) >= s_.settings.parallel_threshold;
 }
 
-// Called by every thread of a team (or outside one): each pair is evaluated by one thread and
-// writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
-// regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
-// but its overlap.
 // Inline: the wall loop of sum_particle_forces calls it per contact and step.
 inline contact::PairProperties Simulation::wall_pair(Wall wall, double radius) const {
     return wall == Wall::die ? contact::particle_die_wall(material_, radius, s_.walls.die_radius)
                              : contact::particle_flat_wall(material_, radius);
 }
 
+// Called by every thread of a team (or outside one): each pair is evaluated by one thread and
+// writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
+// regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
+// but its overlap.
 void Simulation::evaluate_pairs(long& evaluations) {
     PairContacts& c = s_.pairs;
     const double dt = s_.settings.time_step;

@@ -78,14 +78,15 @@ double CohortPaths::stick_value(std::size_t k, const State& s, double stretch, d
 }
 
 // On unloading the end of the increment is the node's, whose s(λ, c) the sweep has at hand, and so is
-// its start when that is the node before: the same doubles as stick_value without two roots.
+// its start when that is the node before: the same doubles as stick_value, without its two roots.
 double CohortPaths::node_stick_value(std::size_t k, const State& s, double to, double overlap) const {
     if (direction_ < 0.0 || s.stretch == to) return stick_value(k, s, to, overlap);
     const CohortGeometry& g = geometry_[k];
     const std::size_t j = static_cast<std::size_t>(terms_[k].cohort->orientation);
     const double from_factor =
         s.stretch == previous_points_stretch_ ? previous_points_[j].factor : stretch_factor(s.stretch, g.cosine);
-    return s.value - tangential_displacement_change(g, s.stretch, from_factor, to, node_points_[j].factor);
+    const double to_factor = to == node_points_stretch_ ? node_points_[j].factor : stretch_factor(to, g.cosine);
+    return s.value - tangential_displacement_change(g, s.stretch, from_factor, to, to_factor);
 }
 
 double CohortPaths::tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const {
