@@ -110,8 +110,12 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
     node_ = stretch;
     checkpoints_.clear();
     std::copy(y, y + full_.size(), full_.begin());
+    // The phase start is the first node of its sweep (advance() takes the start of its first increment here).
+    orientation_points(model_, stretch, node_points_);
+    node_points_stretch_ = stretch;
     for (std::size_t k = 0; k < state_.size(); ++k) {
-        const CohortPoint here = evaluate(k, stretch);
+        const CohortPoint here = evaluate_cohort_in_phase(*terms_[k].pair, *terms_[k].cohort, problem_.history(k),
+                                                          node_points_[static_cast<std::size_t>(terms_[k].cohort->orientation)]);
         state_[k] = {stretch, frictional_ ? y[1 + k] : 0.0, problem_.mode(k), here.overlap};
         start_[k] = state_[k];
         first_checkpoint_[k] = 0;

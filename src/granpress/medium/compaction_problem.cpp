@@ -204,10 +204,11 @@ void CompactionProblem::root_directions(int* directions) const {
 
 void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
     const bool old_xi = unloading_form(phase_), new_xi = unloading_form(phase);
+    orientation_points(model_, stretch, orientations_);
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-        const CohortPoint p = evaluate_cohort(pair, c, history_[k], stretch);
+        const CohortPoint p = evaluate_cohort(pair, c, history_[k], orientations_[c.orientation]);
         if (frictional_) {
             const double t = tangential_force(k, p, y);
             y[1 + k] = new_xi ? (p.tangential_stiffness > 0.0 ? t / p.tangential_stiffness : 0.0) : t;
@@ -231,10 +232,11 @@ void CompactionProblem::begin_phase(Phase phase, double stretch, double* y) {
     update_modes(stretch, y);
     if (!frictional_) return;
     // Onset modes of the cohorts not touching yet, at their closed-form first-touch stretch.
+    // (update_modes left the orientation nodes just past `stretch` in ahead_.)
     for (std::size_t k = 0; k < model_.cohorts.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
-        if (in_contact(k, evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11))) continue;
+        if (in_contact(k, evaluate_cohort(pair, c, history_[k], ahead_[c.orientation]))) continue;
         y[1 + k] = 0.0;
         mode_[k] = TangentialMode::slip_forward;  // never touches in this phase: T stays 0 whatever the mode
         if (direction_ > 0.0) continue;           // unloading opens contacts, it never closes one
@@ -273,6 +275,12 @@ std::vector<double> CompactionProblem::breakpoints(double stretch, double limit)
 }
 
 bool CompactionProblem::update_mode(std::size_t k, double stretch, double* y) {
+    const Cohort& c = model_.cohorts[k];
+    return update_mode(k, stretch, y, orientation_point(stretch + direction_ * 1e-11, c.orientation_cosine,
+                                                        model_.orientation_sines[static_cast<std::size_t>(c.orientation)]));
+}
+
+bool CompactionProblem::update_mode(std::size_t k, double stretch, double* y, const OrientationPoint& ahead) {
     // Decide just past the point, in the direction of motion: the cap is exactly here.
     const Cohort& c = model_.cohorts[k];
     const PairType& pair = model_.pairs[static_cast<std::size_t>(c.pair)];
@@ -280,7 +288,7 @@ bool CompactionProblem::update_mode(std::size_t k, double stretch, double* y) {
         mode_[k] = TangentialMode::slip_forward;  // μ = 0: T = μ Fn = 0
         return false;
     }
-    const CohortPoint p = evaluate_cohort(pair, c, history_[k], stretch + direction_ * 1e-11);
+    const CohortPoint p = evaluate_cohort(pair, c, history_[k], ahead);
     if (!in_contact(k, p) || mode_[k] == TangentialMode::stick) return false;  // onsets: begin_phase
     const double sign = mode_[k] == TangentialMode::slip_forward ? 1.0 : -1.0;
     if (restick_margin(k, p, sign) <= 0.0) return false;
@@ -293,7 +301,9 @@ bool CompactionProblem::update_mode(std::size_t k, double stretch, double* y) {
 
 bool CompactionProblem::update_modes(double stretch, double* y) {
     bool changed = false;
-    for (std::size_t k = 0; k < model_.cohorts.size(); ++k) changed = update_mode(k, stretch, y) || changed;
+    orientation_points(model_, stretch + direction_ * 1e-11, ahead_);
+    for (std::size_t k = 0; k < model_.cohorts.size(); ++k)
+        changed = update_mode(k, stretch, y, ahead_[static_cast<std::size_t>(model_.cohorts[k].orientation)]) || changed;
     return changed;
 }
 

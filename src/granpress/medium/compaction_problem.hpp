@@ -82,6 +82,8 @@ public:
 private:
     double tangential_force(std::size_t k, const CohortPoint& p, const double* y) const;
     bool in_contact(std::size_t k, const CohortPoint& p) const;
+    // update_mode with the cohort's orientation node just past `stretch` already at hand.
+    bool update_mode(std::size_t k, double stretch, double* y, const OrientationPoint& ahead);
     void cohort_terms(std::size_t k, const CohortPoint& p, bool contact, const double* y, double* rate, double* g2) const;
     BedStress bed(double stretch, const double* y, double& sliding, double* ydot = nullptr, double* g = nullptr) const;
 
@@ -99,6 +101,8 @@ private:
     // The orientation nodes at the stretch of the sweep in progress (bed, tangential_forces): scratch,
     // so that the right-hand side allocates nothing after its first call.
     mutable std::vector<OrientationPoint> orientations_;
+    // The orientation nodes just past the stretch of the last update_modes (begin_phase reads them too).
+    std::vector<OrientationPoint> ahead_;
 };
 
 }  // namespace granpress::medium
