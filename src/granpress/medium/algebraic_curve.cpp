@@ -51,6 +51,14 @@ BedStress bed_with(const MediumModel& model, double stretch, double min_stretch,
         contact::NormalHistory history;
         if (min_stretch < stretch)
             history = histories ? histories[k] : evaluate_cohort(pair, c, contact::NormalHistory{}, at_min[j]).normal.history;
+        // Apart (δ ≤ δp, exactly the law's separated branch): the law's zero force would add +0.0 to the
+        // stresses, so only the contact is counted, as add_cohort counts it. Most of an unloaded bed.
+        const double r = c.initial_distance;
+        if (r * here[j].closed - (r - pair.contact_distance) <= contact::touching_overlap(pair.law.normal, history)) {
+            b.coordination += c.weight;
+            b.fraction_separated += c.weight;
+            continue;
+        }
         add_cohort(b, c, evaluate_cohort_in_phase(pair, c, history, here[j]), 0.0);
     }
     finish_bed(b, model, model.settings.initial_density / stretch);
