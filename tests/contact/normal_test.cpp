@@ -195,7 +195,7 @@ TEST_CASE("normal_force_of, evaluate_normal with a kept cap branch and with the 
     // Random load-unload-reload paths through elastic, plastic, unloading and capped points: the
     // force from the returned history and regime is the force evaluate_normal returned, and the
     // medium's overloads (cap_branch made once; the history given, not updated) return the same
-    // force, and the same history or the one they were given.
+    // force, and the same history or the one they were given; they are separated exactly below δp.
     test::RandomMaterials random;
     long points = 0;
     std::array<long, 5> seen{};
@@ -226,6 +226,9 @@ TEST_CASE("normal_force_of, evaluate_normal with a kept cap branch and with the 
                 REQUIRE(given.history.max_overlap == h.max_overlap);
                 REQUIRE(given.history.branch.unloading_radius == h.branch.unloading_radius);
                 REQUIRE(given.history.branch.plastic_overlap == h.branch.plastic_overlap);
+                // Separated exactly when δ ≤ δp of the history (0 if it never yielded): the test the
+                // medium's sweeps make without the law (algebraic_curve.cpp, CohortPaths::in_contact).
+                REQUIRE((given.regime == Regime::separated) == (overlap <= touching_overlap(law, h)));
                 h = s.history;
                 REQUIRE(normal_force_of(law, overlap, s.history, s.regime) == s.force);
                 ++seen[static_cast<std::size_t>(s.regime)];
