@@ -92,10 +92,11 @@ struct Evaluator {
         if (!(min_stretch < stretch)) return bed_with(model, stretch, min_stretch, nullptr, here, at_min);
         if (min_stretch != history_stretch) {
             histories.resize(model.cohorts.size());
+            orientation_points(model, min_stretch, at_min);
             for (std::size_t k = 0; k < model.cohorts.size(); ++k) {
                 const Cohort& c = model.cohorts[k];
                 const PairType& pair = model.pairs[static_cast<std::size_t>(c.pair)];
-                histories[k] = evaluate_cohort(pair, c, {}, min_stretch).normal.history;
+                histories[k] = evaluate_cohort(pair, c, {}, at_min[static_cast<std::size_t>(c.orientation)]).normal.history;
                 if (std::isnan(reload_from)) continue;
                 const double overlap = evaluate_cohort(pair, c, histories[k], reload_from).overlap;
                 if (overlap < 0.0 && contact::history_expired(pair.law.normal, histories[k], overlap, pair.law.history_gap))
