@@ -53,8 +53,7 @@ BedStress bed_with(const MediumModel& model, double stretch, double min_stretch,
             history = histories ? histories[k] : evaluate_cohort(pair, c, contact::NormalHistory{}, at_min[j]).normal.history;
         // Apart (δ ≤ δp, exactly the law's separated branch): the law's zero force would add +0.0 to the
         // stresses, so only the contact is counted, as add_cohort counts it. Most of an unloaded bed.
-        const double r = c.initial_distance;
-        if (r * here[j].closed - (r - pair.contact_distance) <= contact::touching_overlap(pair.law.normal, history)) {
+        if (cohort_overlap(pair, c, here[j]) <= contact::touching_overlap(pair.law.normal, history)) {
             b.coordination += c.weight;
             b.fraction_separated += c.weight;
             continue;

@@ -51,6 +51,12 @@ inline void orientation_points(const MediumModel& model, double stretch, std::ve
         out[j] = orientation_point(stretch, model.orientation_cosines[j], model.orientation_sines[j]);
 }
 
+// The cohort's overlap at its orientation node's point `at` (affine_overlap, without cancellation).
+inline double cohort_overlap(const PairType& pair, const Cohort& cohort, const OrientationPoint& at) {
+    const double r = cohort.initial_distance;
+    return r * at.closed - (r - pair.contact_distance);
+}
+
 namespace detail {
 template <bool update_history>
 inline CohortPoint cohort_point(const PairType& pair, const Cohort& cohort, const contact::NormalHistory& history,
@@ -58,7 +64,7 @@ inline CohortPoint cohort_point(const PairType& pair, const Cohort& cohort, cons
     CohortPoint p;
     const double r = cohort.initial_distance;
     p.branch_length = r * at.factor;
-    p.overlap = r * at.closed - (r - pair.contact_distance);  // affine_overlap
+    p.overlap = cohort_overlap(pair, cohort, at);
     p.cos_theta = at.cos_theta;
     p.sin_theta = at.sin_theta;
     p.overlap_rate = -r * at.factor_rate;
