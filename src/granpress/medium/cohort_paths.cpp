@@ -66,27 +66,23 @@ double CohortPaths::loading_increment(std::size_t k, const State& from, double t
                                    stick_panels(to - from.stretch), evaluations_);
 }
 
+// s(λ, c) of cohort k: the orientation point's when λ is a node the sweep keeps (the same doubles),
+// else its root. Unloading increments mostly run from node to node.
+double CohortPaths::stretch_factor_at(std::size_t k, double stretch) const {
+    const std::size_t j = static_cast<std::size_t>(terms_[k].cohort->orientation);
+    if (stretch == node_points_stretch_) return node_points_[j].factor;
+    if (stretch == previous_points_stretch_) return previous_points_[j].factor;
+    return stretch_factor(stretch, geometry_[k].cosine);
+}
+
 double CohortPaths::unloading_decrement(std::size_t k, double from, double to) const {
-    const CohortGeometry& g = geometry_[k];
-    return tangential_displacement_change(g, from, stretch_factor(from, g.cosine), to, stretch_factor(to, g.cosine));
+    return tangential_displacement_change(geometry_[k], from, stretch_factor_at(k, from), to, stretch_factor_at(k, to));
 }
 
 double CohortPaths::stick_value(std::size_t k, const State& s, double stretch, double overlap) const {
     if (stretch == s.stretch) return s.value;
     return direction_ < 0.0 ? s.value + loading_increment(k, s, stretch, overlap)
                             : s.value - unloading_decrement(k, s.stretch, stretch);
-}
-
-// On unloading the end of the increment is the node's, whose s(λ, c) the sweep has at hand, and so is
-// its start when that is the node before: the same doubles as stick_value, without its two roots.
-double CohortPaths::node_stick_value(std::size_t k, const State& s, double to, double overlap) const {
-    if (direction_ < 0.0 || s.stretch == to) return stick_value(k, s, to, overlap);
-    const CohortGeometry& g = geometry_[k];
-    const std::size_t j = static_cast<std::size_t>(terms_[k].cohort->orientation);
-    const double from_factor =
-        s.stretch == previous_points_stretch_ ? previous_points_[j].factor : stretch_factor(s.stretch, g.cosine);
-    const double to_factor = to == node_points_stretch_ ? node_points_[j].factor : stretch_factor(to, g.cosine);
-    return s.value - tangential_displacement_change(g, s.stretch, from_factor, to, to_factor);
 }
 
 double CohortPaths::tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const {
@@ -114,8 +110,8 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
     orientation_points(model_, stretch, node_points_);
     node_points_stretch_ = stretch;
     for (std::size_t k = 0; k < state_.size(); ++k) {
-        const CohortPoint here = evaluate_cohort_in_phase(*terms_[k].pair, *terms_[k].cohort, problem_.history(k),
-                                                          node_points_[static_cast<std::size_t>(terms_[k].cohort->orientation)]);
+        const Cohort& c = *terms_[k].cohort;
+        const CohortPoint here = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), node_points_[c.orientation]);
         state_[k] = {stretch, frictional_ ? y[1 + k] : 0.0, problem_.mode(k), here.overlap};
         start_[k] = state_[k];
         first_checkpoint_[k] = 0;
@@ -286,7 +282,7 @@ void CohortPaths::advance_cohort(std::size_t k, double to, const CohortPoint& at
         tangential = sign * q.friction * at_to.normal.force;
         return true;
     }
-    const double value = node_stick_value(k, s, to, at_to.overlap);
+    const double value = stick_value(k, s, to, at_to.overlap);
     const double limit = direction_ < 0.0 ? q.friction * at_to.normal.force : q.limit_per_overlap * (at_to.overlap - q.touching);
     if (value > limit || value < -limit) return false;
     s.value = value;

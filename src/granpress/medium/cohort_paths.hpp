@@ -67,6 +67,7 @@ private:
     };
 
     CohortPoint evaluate(std::size_t k, double stretch) const;
+    double stretch_factor_at(std::size_t k, double stretch) const;
     // The common case of advance(): no cap ahead and no event by `to`. False: take the general path.
     bool settle(std::size_t k, double to, const CohortPoint& at_to, double& tangential);
     bool in_contact(std::size_t k, const CohortPoint& p) const;
@@ -77,8 +78,6 @@ private:
     double stick_value(std::size_t k, const State& s, double stretch) const {
         return stick_value(k, s, stretch, cohort_overlap(geometry_[k], stretch));
     }
-    // stick_value at the node advance() is sweeping to (its orientation points, node_points_).
-    double node_stick_value(std::size_t k, const State& s, double to, double overlap) const;
     double tangential_force(std::size_t k, const State& s, double stretch, const CohortPoint& p) const;
     const State& state_at(std::size_t k, double stretch) const;
     void advance_cohort(std::size_t k, double to, const CohortPoint& at_to);
@@ -110,7 +109,8 @@ private:
     std::vector<double> breakpoints_ahead_;
     // The orientation nodes at the stretch of the sweep in progress (bed_at): scratch.
     mutable std::vector<OrientationPoint> orientations_;
-    // Those of advance()'s last two nodes, and the stretches they are at (NaN: none yet).
+    // Those of the last two nodes swept (advance, begin_phase), and the stretches they are at (NaN: none
+    // yet): every unloading increment between them takes s(λ, c) from here (stretch_factor_at).
     std::vector<OrientationPoint> node_points_, previous_points_;
     double node_points_stretch_ = std::numeric_limits<double>::quiet_NaN();
     double previous_points_stretch_ = std::numeric_limits<double>::quiet_NaN();
