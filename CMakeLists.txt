@@ -91,6 +91,10 @@ target_compile_options(granpress_tests PRIVATE ${granpress_warnings})
 target_link_libraries(granpress_tests PRIVATE granpress_lib Catch2::Catch2)
 # Likewise the tests: their time is spent in the library's kernels, not in their own code.
 target_compile_options(granpress_tests PRIVATE ${granpress_light_optimisation})
+# Catch2 v2 is one large header that every test file parses: once, precompiled (tests/main.cpp, which
+# defines the runner before including it, takes it as it is).
+target_precompile_headers(granpress_tests PRIVATE <catch2/catch.hpp>)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_compile_definitions(granpress_tests PRIVATE
   GRANPRESS_BINARY="$<TARGET_FILE:granpress>")
 add_dependencies(granpress_tests granpress)

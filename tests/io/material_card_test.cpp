@@ -81,7 +81,10 @@ std::string error_of_call(F&& f) {
 }
 
 std::string shipped(const std::string& name) {
-    return std::string(GRANPRESS_SOURCE_DIR) + "/models/materials/" + name;
+    // Appended, not `std::string(…) + "…" + name`: GCC 12 warns falsely (-Warray-bounds) on that at -O1.
+    std::string path = GRANPRESS_SOURCE_DIR "/models/materials/";
+    path += name;
+    return path;
 }
 
 // κe at which δe = δy for a per-particle flat-wall contact (and an equal-size pair):
