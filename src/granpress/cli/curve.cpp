@@ -191,16 +191,20 @@ void run(const CurveOptions& o) {
         const nlohmann::json s = i == 0 ? summary : summary["comparison"][model_names[i]];
         fmt::print("granpress curve: {} ({}), model {}, {} solver, {} cohorts\n", material.name, o.material,
                    model_names[i], c.stats.name, cohorts[i]);
-        fmt::print("  {:>8}  {:>7}  {:>12}  {:>12}  {:>7}  {:>8}  {:>8}\n", "phase", "D", "P_upper_MPa",
-                   "P_radial_MPa", "Z", "plastic", "capped");
+        // Z counts the contacts formed, touching or not (the closure's), as coordination_number in the CSV;
+        // the fractions are of those, so that the contacts that opened on unloading show.
+        fmt::print("  {:>8}  {:>7}  {:>12}  {:>12}  {:>7}  {:>8}  {:>8}  {:>9}\n", "phase", "D", "P_upper_MPa",
+                   "P_radial_MPa", "Z", "plastic", "capped", "separated");
         const std::size_t stride = std::max<std::size_t>(1, c.points.size() / 12);
         for (std::size_t k = 0; k < c.points.size(); ++k) {
             if (k % stride && k + 1 != c.points.size() && !(k > 0 && c.points[k].phase != c.points[k - 1].phase)) continue;
             const medium::CurvePoint& p = c.points[k];
-            fmt::print("  {:>8}  {:7.4f}  {:12.4f}  {:12.4f}  {:7.3f}  {:8.3f}  {:8.3f}\n", medium::phase_name(p.phase),
-                       p.relative_density, p.upper_punch_pressure * 1e-6, p.radial_pressure * 1e-6,
-                       p.coordination_number, p.fraction_plastic, p.fraction_capped);
+            fmt::print("  {:>8}  {:7.4f}  {:12.4f}  {:12.4f}  {:7.3f}  {:8.3f}  {:8.3f}  {:9.3f}\n",
+                       medium::phase_name(p.phase), p.relative_density, p.upper_punch_pressure * 1e-6,
+                       p.radial_pressure * 1e-6, p.coordination_number, p.fraction_plastic, p.fraction_capped,
+                       p.fraction_separated);
         }
+        fmt::print("  (Z: contacts formed per granule, touching or not; plastic, capped, separated: fractions of them)\n");
         fmt::print("  max D {:.4f}; in-die elastic recovery {:.4f}", s["max_relative_density"].get<double>(),
                    s["elastic_recovery"].get<double>());
         if (!s["heckel"]["yield_pressure_Pa"].is_null())
