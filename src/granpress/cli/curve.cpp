@@ -191,8 +191,6 @@ void run(const CurveOptions& o) {
         const nlohmann::json s = i == 0 ? summary : summary["comparison"][model_names[i]];
         fmt::print("granpress curve: {} ({}), model {}, {} solver, {} cohorts\n", material.name, o.material,
                    model_names[i], c.stats.name, cohorts[i]);
-        // Z counts the contacts formed, touching or not (the closure's), as coordination_number in the CSV;
-        // the fractions are of those, so that the contacts that opened on unloading show.
         fmt::print("  {:>8}  {:>7}  {:>12}  {:>12}  {:>7}  {:>8}  {:>8}  {:>9}\n", "phase", "D", "P_upper_MPa",
                    "P_radial_MPa", "Z", "plastic", "capped", "separated");
         const std::size_t stride = std::max<std::size_t>(1, c.points.size() / 12);
