@@ -22,6 +22,7 @@
 
 #include "granpress/core/heap_reuse.hpp"
 #include "granpress/dem/filling.hpp"
+#include "granpress/dem/renumbering.hpp"
 #include "granpress/dem/simulation.hpp"
 #include "granpress/dem/time_step.hpp"
 #include "granpress/io/material_card.hpp"
@@ -83,7 +84,11 @@ const Simulation& reference_bed() {
         sim->walls().upper_velocity = -0.01;  // slow oedometric compression while measuring
         sim->settings().damping_ratio = 0.0;
         sim->settings().time_step = measuring_step;
-        return sim;
+        // Numbered anew in the formed bed's own layers, as a die run does after its fill.
+        const auto& radius = sim->particles().radius;
+        const double smallest_diameter = 2.0 * *std::min_element(radius.begin(), radius.end());
+        return std::make_unique<Simulation>(material(),
+                                            renumbered(sim->state(), spatial_order(sim->particles(), smallest_diameter)));
     }();
     return *bed;
 }

@@ -49,7 +49,11 @@ void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint3
     forces.assign(n, {});
     normal_force.assign(n, 0.0);
     regime.assign(n, contact::Regime::separated);
+    index_particles(particle_count);
+}
 
+void PairContacts::index_particles(std::size_t particle_count) {
+    const std::size_t n = first.size();
     particle_offset.assign(particle_count + 1, 0);
     for (std::size_t c = 0; c < n; ++c) {
         ++particle_offset[first[c] + 1];

@@ -41,6 +41,8 @@ struct PairContacts {
     // histories of pairs present before are kept, and so are pairs absent from `pairs` whose
     // history is still alive.
     void rebuild(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t particle_count);
+    // Makes particle_offset and particle_entry again from first and second.
+    void index_particles(std::size_t particle_count);
 };
 
 }  // namespace granpress::dem

@@ -14,6 +14,7 @@
 #include "granpress/dem/bed_health.hpp"
 #include "granpress/dem/die_run_state.hpp"
 #include "granpress/dem/memory_estimate.hpp"
+#include "granpress/dem/renumbering.hpp"
 #include "granpress/dem/time_step.hpp"
 
 namespace granpress::dem {
@@ -177,6 +178,12 @@ private:
     void start_compaction() {
         DieRunResult& out = p_.result;
         const RunSettings& rs = in_.settings;
+        if (!in_.packing && sim().particles().size() > 1) {  // a bed of the engine's own making: numbered in its own layers (dem/renumbering.hpp)
+            const auto& radius = sim().particles().radius;
+            const double smallest_diameter = 2.0 * *std::min_element(radius.begin(), radius.end());
+            SimulationState renamed = renumbered(sim().state(), spatial_order(sim().particles(), smallest_diameter));
+            sim_.emplace(in_.material, std::move(renamed));
+        }
         sim().settings().damping_ratio = rs.damping_ratio;
         sim().settings().time_step = rs.time_step_factor * out.rayleigh_time;
         out.time_step = sim().settings().time_step;

@@ -1,0 +1,122 @@
+#include "granpress/dem/renumbering.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace granpress::dem {
+
+std::vector<std::uint32_t> spatial_order(const Particles& particles, double cell) {
+    const auto& x = particles.position;
+    std::vector<std::uint32_t> order(x.size());
+    std::iota(order.begin(), order.end(), 0u);
+    // A position that is not finite has no cell (and would break the sort's ordering): left as it is.
+    for (const Vec3& at : x)
+        if (!std::isfinite(at.x) || !std::isfinite(at.y) || !std::isfinite(at.z)) return order;
+    auto cell_of = [&](std::uint32_t i) {
+        return std::array<double, 3>{std::floor(x[i].z / cell), std::floor(x[i].y / cell), std::floor(x[i].x / cell)};
+    };
+    std::vector<std::array<double, 3>> key(x.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) key[i] = cell_of(i);
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+    return order;
+}
+
+namespace {
+
+template <class T> std::vector<T> permuted(const std::vector<T>& v, const std::vector<std::uint32_t>& order) {
+    std::vector<T> out;
+    out.reserve(v.size());
+    for (const std::uint32_t old : order) out.push_back(v[old]);
+    return out;
+}
+
+// 0 − v rather than −v: a zero stays +0.0, as the engine's invariants for apart contacts want.
+Vec3 reversed(const Vec3& v) { return Vec3{} - v; }
+
+}  // namespace
+
+SimulationState renumbered(const SimulationState& state, const std::vector<std::uint32_t>& order) {
+    const std::size_t n = state.particles.size();
+    std::vector<std::uint32_t> new_of(n, static_cast<std::uint32_t>(n));
+    if (order.size() != n) throw std::invalid_argument("renumbered: the order does not list every particle");
+    for (std::uint32_t k = 0; k < n; ++k) {
+        if (order[k] >= n || new_of[order[k]] != n) throw std::invalid_argument("renumbered: the order is no permutation");
+        new_of[order[k]] = k;
+    }
+    SimulationState s;
+    s.settings = state.settings;
+    s.walls = state.walls;
+    const Particles& p = state.particles;
+    s.particles = {permuted(p.position, order), permuted(p.velocity, order), permuted(p.angular_velocity, order),
+                   permuted(p.force, order),    permuted(p.torque, order),   permuted(p.radius, order),
+                   permuted(p.mass, order),     permuted(p.inertia, order)};
+    s.position_at_rebuild = permuted(state.position_at_rebuild, order);
+    s.stability_ratio = permuted(state.stability_ratio, order);
+
+    // Pairs: renamed, turned round where the ends swap, and sorted by (first, second) again.
+    const PairContacts& c = state.pairs;
+    std::vector<std::uint32_t> by_pair(c.size());
+    std::iota(by_pair.begin(), by_pair.end(), 0u);
+    auto ends = [&](std::uint32_t k) {
+        const std::uint32_t a = new_of[c.first[k]], b = new_of[c.second[k]];
+        return std::pair{std::min(a, b), std::max(a, b)};
+    };
+    std::sort(by_pair.begin(), by_pair.end(), [&](std::uint32_t a, std::uint32_t b) { return ends(a) < ends(b); });
+    PairContacts& d = s.pairs;
+    d.first.reserve(c.size());
+    d.second.reserve(c.size());
+    d.history.reserve(c.size());
+    d.forces.reserve(c.size());
+    d.normal_force.reserve(c.size());
+    d.regime.reserve(c.size());
+    for (const std::uint32_t k : by_pair) {
+        const auto [first, second] = ends(k);
+        ContactHistory h = c.history[k];
+        PairForces f = c.forces[k];
+        if (new_of[c.first[k]] > new_of[c.second[k]]) {
+            h.tangential.force = reversed(h.tangential.force);
+            h.rolling.torque = reversed(h.rolling.torque);
+            f.on_first = reversed(f.on_first);
+            std::swap(f.torque[0], f.torque[1]);
+        }
+        d.first.push_back(first);
+        d.second.push_back(second);
+        d.history.push_back(h);
+        d.forces.push_back(f);
+        d.normal_force.push_back(c.normal_force[k]);
+        d.regime.push_back(c.regime[k]);
+    }
+    d.index_particles(n);
+
+    // Wall contacts: renamed and in particle order again.
+    for (int wi = 0; wi < wall_count; ++wi) {
+        const WallContacts& w = state.wall[wi];
+        std::vector<std::uint32_t> by_particle(w.size());
+        std::iota(by_particle.begin(), by_particle.end(), 0u);
+        std::sort(by_particle.begin(), by_particle.end(),
+                  [&](std::uint32_t a, std::uint32_t b) { return new_of[w.particle[a]] < new_of[w.particle[b]]; });
+        WallContacts& out = s.wall[wi];
+        out.particle.reserve(w.size());
+        out.history.reserve(w.size());
+        out.normal_force.reserve(w.size());
+        out.regime.reserve(w.size());
+        for (const std::uint32_t k : by_particle) {
+            out.particle.push_back(new_of[w.particle[k]]);
+            out.history.push_back(w.history[k]);
+            out.normal_force.push_back(w.normal_force[k]);
+            out.regime.push_back(w.regime[k]);
+        }
+    }
+    s.wall_force = state.wall_force;
+    s.time = state.time;
+    s.punch_work = state.punch_work;
+    s.steps = state.steps;
+    s.rebuilds = state.rebuilds;
+    s.contact_evaluations = state.contact_evaluations;
+    return s;
+}
+
+}  // namespace granpress::dem

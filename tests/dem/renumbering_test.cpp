@@ -1,0 +1,141 @@
+// Renumbering a bed's particles (dem/renumbering.hpp) renames them and nothing else: a renumbered
+// engine state steps like the original, particle for particle, to round-off (the per-particle sums
+// run in another order), with every pair turned round whose ends swap.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+#include "granpress/dem/filling.hpp"
+#include "granpress/dem/renumbering.hpp"
+#include "granpress/dem/simulation.hpp"
+#include "granpress/dem/time_step.hpp"
+#include "test_material.hpp"
+
+using namespace granpress;
+using namespace granpress::dem;
+
+namespace {
+
+// A cloud falling into the die and colliding, with friction, rolling and plasticity, stepped until
+// it holds pairs and wall contacts with tangential and rolling histories.
+Simulation colliding_bed() {
+    const Material& m = test::mcc();
+    std::mt19937_64 rng(11);
+    Particles p = insert_spheres(m, 2e-3, 200, 1e4 * m.true_density, 0.45, rng);
+    std::normal_distribution<double> gauss(0.0, 0.05);
+    for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {gauss(rng), gauss(rng), gauss(rng)};
+    EngineSettings es;
+    es.time_step = 0.02 * rayleigh_time(m, 100e-6, 1e4);
+    es.density_scaling = 1e4;
+    es.damping_ratio = 0.05;
+    es.skin = 20e-6;
+    DieWalls walls;
+    walls.die_radius = 2e-3;
+    double top = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
+    walls.upper_z = top;
+    walls.upper_velocity = -0.5;  // pressed into contact, fast
+    Simulation sim(m, es, walls, p);
+    for (int s = 0; s < 3000; ++s) sim.step();
+    return sim;
+}
+
+long touching_pairs(const Simulation& sim) {
+    const auto& r = sim.pairs().regime;
+    return std::count_if(r.begin(), r.end(), [](contact::Regime g) { return g != contact::Regime::separated; });
+}
+
+double largest_tangential_force(const Simulation& sim) {
+    double f = 0.0;
+    for (const auto& h : sim.pairs().history) f = std::max(f, norm(h.tangential.force));
+    return f;
+}
+
+}  // namespace
+
+TEST_CASE("the spatial order numbers particles by slabs, rows and cells", "[dem][renumbering]") {
+    const Simulation sim = colliding_bed();
+    const double cell = 150e-6;
+    const auto order = spatial_order(sim.particles(), cell);
+    std::vector<std::uint32_t> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<std::uint32_t> all(order.size());
+    std::iota(all.begin(), all.end(), 0u);
+    REQUIRE(sorted == all);  // a permutation
+    const auto& x = sim.particles().position;
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        const Vec3 &a = x[order[k - 1]], &b = x[order[k]];
+        const auto key = [&](const Vec3& v) {
+            return std::array<double, 3>{std::floor(v.z / cell), std::floor(v.y / cell), std::floor(v.x / cell)};
+        };
+        CHECK(key(a) <= key(b));
+    }
+}
+
+TEST_CASE("a renumbered bed steps like the original, particle for particle", "[dem][renumbering]") {
+    const Simulation original = colliding_bed();
+    INFO("touching pairs " << touching_pairs(original) << " of " << original.pairs().size());
+    REQUIRE(touching_pairs(original) > 50);
+    REQUIRE(largest_tangential_force(original) > 0.0);
+    const std::size_t n = original.particles().size();
+    std::vector<std::uint32_t> reverse(n), shuffled(n);
+    std::iota(reverse.rbegin(), reverse.rend(), 0u);  // every pair's ends swap
+    std::iota(shuffled.begin(), shuffled.end(), 0u);
+    std::mt19937_64 rng(3);
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    for (const auto& order : {reverse, shuffled, spatial_order(original.particles(), 200e-6)}) {
+        Simulation a = original;
+        Simulation b(original.material(), renumbered(original.state(), order));
+        REQUIRE(b.pairs().size() == a.pairs().size());
+        for (int s = 0; s < 200; ++s) {
+            a.step();
+            b.step();
+        }
+        // Round-off of sums in another order, grown over 200 steps of a colliding bed: far below
+        // what a spring of the wrong sign or a lost history gives (measured: 1e-19 m and 3e-14 of the largest speed; a spring left unturned gives 0.04 to 1).
+        double position_error = 0.0, velocity_error = 0.0, spin_error = 0.0, speed = 0.0, spin = 0.0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = order[k];
+            position_error = std::max(position_error, norm(b.particles().position[k] - a.particles().position[i]));
+            velocity_error = std::max(velocity_error, norm(b.particles().velocity[k] - a.particles().velocity[i]));
+            spin_error = std::max(spin_error, norm(b.particles().angular_velocity[k] - a.particles().angular_velocity[i]));
+            speed = std::max(speed, norm(a.particles().velocity[i]));
+            spin = std::max(spin, norm(a.particles().angular_velocity[i]));
+            CHECK(b.particles().radius[k] == a.particles().radius[i]);
+        }
+        CHECK(position_error < 1e-12 * 100e-6);
+        CHECK(velocity_error < 1e-12 * speed);
+        CHECK(spin_error < 1e-12 * spin);
+        CHECK(std::abs(b.wall_force(Wall::upper_punch) - a.wall_force(Wall::upper_punch)) <=
+              1e-9 * a.wall_force(Wall::lower_punch));
+        CHECK(b.time() == a.time());
+        CHECK(b.step_count() == a.step_count());
+    }
+}
+
+TEST_CASE("renumbering in the same order changes no bit, and a wrong order is refused", "[dem][renumbering]") {
+    const Simulation original = colliding_bed();
+    const std::size_t n = original.particles().size();
+    std::vector<std::uint32_t> same(n);
+    std::iota(same.begin(), same.end(), 0u);
+    Simulation a = original;
+    Simulation b(original.material(), renumbered(original.state(), same));
+    for (int s = 0; s < 50; ++s) {
+        a.step();
+        b.step();
+    }
+    bool identical = true;
+    for (std::size_t i = 0; i < n; ++i)
+        identical = identical && a.particles().position[i].x == b.particles().position[i].x &&
+                    a.particles().position[i].z == b.particles().position[i].z &&
+                    a.particles().angular_velocity[i].y == b.particles().angular_velocity[i].y;
+    CHECK(identical);
+    std::vector<std::uint32_t> twice = same;
+    twice[1] = 0;
+    CHECK_THROWS_AS(renumbered(original.state(), twice), std::invalid_argument);
+    CHECK_THROWS_AS(renumbered(original.state(), std::vector<std::uint32_t>(n - 1)), std::invalid_argument);
+}
