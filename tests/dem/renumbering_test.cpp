@@ -9,37 +9,18 @@
 #include <random>
 #include <stdexcept>
 
-#include "granpress/dem/filling.hpp"
+#include "colliding_cloud.hpp"
 #include "granpress/dem/renumbering.hpp"
-#include "granpress/dem/simulation.hpp"
-#include "granpress/dem/time_step.hpp"
-#include "test_material.hpp"
 
 using namespace granpress;
 using namespace granpress::dem;
 
 namespace {
 
-// A cloud falling into the die and colliding, with friction, rolling and plasticity, stepped until
-// it holds pairs and wall contacts with tangential and rolling histories.
+// Stepped until the cloud holds pairs and wall contacts with tangential and rolling histories.
 Simulation colliding_bed() {
-    const Material& m = test::mcc();
-    std::mt19937_64 rng(11);
-    Particles p = insert_spheres(m, 2e-3, 200, 1e4 * m.true_density, 0.45, rng);
-    std::normal_distribution<double> gauss(0.0, 0.05);
-    for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {gauss(rng), gauss(rng), gauss(rng)};
-    EngineSettings es;
-    es.time_step = 0.02 * rayleigh_time(m, 100e-6, 1e4);
-    es.density_scaling = 1e4;
-    es.damping_ratio = 0.05;
-    es.skin = 20e-6;
-    DieWalls walls;
-    walls.die_radius = 2e-3;
-    double top = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
-    walls.upper_z = top;
-    walls.upper_velocity = -0.5;  // pressed into contact, fast
-    Simulation sim(m, es, walls, p);
+    const test::CollidingCloud c = test::colliding_cloud(11, 200, 0.45, 0.5);  // pressed into contact, fast
+    Simulation sim(test::mcc(), c.settings, c.walls, c.particles);
     for (int s = 0; s < 3000; ++s) sim.step();
     return sim;
 }

@@ -12,6 +12,7 @@
 #include "granpress/dem/filling.hpp"
 #include "granpress/dem/simulation.hpp"
 #include "granpress/dem/time_step.hpp"
+#include "colliding_cloud.hpp"
 #include "test_material.hpp"
 
 using namespace granpress;
@@ -254,24 +255,10 @@ TEST_CASE("one and two threads give the same bed, bit for bit", "[dem][engine][t
     // between the threads (parallel_threshold = 0), compared with one thread after 3000 steps.
     const Material& m = test::mcc();
     auto run = [&](int threads) {
-        std::mt19937_64 rng(5);
-        Particles p = insert_spheres(m, 2e-3, 300, 1e4 * m.true_density, 0.3, rng);
-        std::normal_distribution<double> gauss(0.0, 0.05);
-        for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = {gauss(rng), gauss(rng), gauss(rng)};
-        EngineSettings es;
-        es.time_step = 0.02 * rayleigh_time(m, 100e-6, 1e4);
-        es.density_scaling = 1e4;
-        es.damping_ratio = 0.05;
-        es.skin = 20e-6;
-        es.parallel_threshold = 0;
-        DieWalls walls;
-        walls.die_radius = 2e-3;
-        double top = 0.0;
-        for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
-        walls.upper_z = top;
-        walls.upper_velocity = -0.05;
+        test::CollidingCloud c = test::colliding_cloud(5, 300, 0.3, 0.05);
+        c.settings.parallel_threshold = 0;
         return on_threads(threads, [&] {
-            Simulation sim(m, es, walls, p);
+            Simulation sim(m, c.settings, c.walls, c.particles);
             for (int s = 0; s < 3000; ++s) sim.step();
             CHECK(sim.rebuild_count() > 1);  // the threaded neighbour search ran too
             return sim.particles();

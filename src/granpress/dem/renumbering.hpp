@@ -4,7 +4,7 @@
 // the tall column; the fill then packs it into a bed five times lower, and a block of indices
 // becomes a set of scattered layers. Numbered again in slabs of the bed itself, a thread's
 // particles are its own pairs' particles but at one plane, and neighbours have nearby indices:
-// on the reference bed one thread took 653 against 662 us per step, two threads 409 against 431 us.
+// on the reference bed two threads took 412-414 against 435-448 us per step (one thread: unchanged).
 // The engine state is carried over whole (every contact keeps its history), so the physics goes
 // on unchanged; only the order of the per-particle sums, hence the round-off, changes.
 #include <cstdint>
