@@ -84,11 +84,8 @@ const Simulation& reference_bed() {
         sim->walls().upper_velocity = -0.01;  // slow oedometric compression while measuring
         sim->settings().damping_ratio = 0.0;
         sim->settings().time_step = measuring_step;
-        // Numbered anew in the formed bed's own layers, as a die run does after its fill.
-        const auto& radius = sim->particles().radius;
-        const double smallest_diameter = 2.0 * *std::min_element(radius.begin(), radius.end());
-        return std::make_unique<Simulation>(material(),
-                                            renumbered(sim->state(), spatial_order(sim->particles(), smallest_diameter)));
+        // Numbered anew in the formed bed's own slabs, as a die run does after its fill.
+        return std::make_unique<Simulation>(material(), renumbered_by_slabs(sim->state()));
     }();
     return *bed;
 }

@@ -178,10 +178,8 @@ private:
     void start_compaction() {
         DieRunResult& out = p_.result;
         const RunSettings& rs = in_.settings;
-        if (!in_.packing && sim().particles().size() > 1) {  // a bed of the engine's own making: numbered in its own layers (dem/renumbering.hpp)
-            const auto& radius = sim().particles().radius;
-            const double smallest_diameter = 2.0 * *std::min_element(radius.begin(), radius.end());
-            SimulationState renamed = renumbered(sim().state(), spatial_order(sim().particles(), smallest_diameter));
+        if (!in_.packing) {  // a bed of the engine's own making: numbered in its own slabs (dem/renumbering.hpp)
+            SimulationState renamed = renumbered_by_slabs(sim().state());
             sim_.emplace(in_.material, std::move(renamed));
         }
         sim().settings().damping_ratio = rs.damping_ratio;

@@ -119,4 +119,11 @@ SimulationState renumbered(const SimulationState& state, const std::vector<std::
     return s;
 }
 
+SimulationState renumbered_by_slabs(const SimulationState& state) {
+    const auto& radius = state.particles.radius;
+    if (radius.empty()) return state;
+    const double smallest_diameter = 2.0 * *std::min_element(radius.begin(), radius.end());
+    return renumbered(state, spatial_order(state.particles, smallest_diameter));
+}
+
 }  // namespace granpress::dem

@@ -23,4 +23,10 @@ std::vector<std::uint32_t> spatial_order(const Particles& particles, double cell
 // which the contact laws mirror exactly. Throws std::invalid_argument if `order` is no permutation.
 SimulationState renumbered(const SimulationState& state, const std::vector<std::uint32_t>& order);
 
+// The state renumbered in the spatial order of cells one smallest diameter wide (the reference bed,
+// smallest diameter 200 um, on two threads: 409 us per step with these cells, 414 with 400 um cells,
+// 465 with 1 mm ones; measured on copies of the bed without their histories). A copy: the two states stand side by side for a moment, which a loose bed just settled
+// affords within the memory estimate made for the dense one (dem/memory_estimate.hpp).
+SimulationState renumbered_by_slabs(const SimulationState& state);
+
 }  // namespace granpress::dem
