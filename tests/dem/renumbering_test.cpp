@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -77,7 +78,8 @@ TEST_CASE("a renumbered bed steps like the original, particle for particle", "[d
             b.step();
         }
         // Round-off of sums in another order, grown over 200 steps of a colliding bed: far below
-        // what a spring of the wrong sign or a lost history gives (measured: 1e-19 m and 3e-14 of the largest speed; a spring left unturned gives 0.04 to 1).
+        // what a spring of the wrong sign or a lost history gives (measured: 1e-19 m and 3e-14 of
+        // the largest speed; a tangential spring or rolling torque left unturned gives 0.04 to 1).
         double position_error = 0.0, velocity_error = 0.0, spin_error = 0.0, speed = 0.0, spin = 0.0;
         for (std::size_t k = 0; k < n; ++k) {
             const std::size_t i = order[k];
@@ -92,7 +94,7 @@ TEST_CASE("a renumbered bed steps like the original, particle for particle", "[d
         CHECK(velocity_error < 1e-12 * speed);
         CHECK(spin_error < 1e-12 * spin);
         CHECK(std::abs(b.wall_force(Wall::upper_punch) - a.wall_force(Wall::upper_punch)) <=
-              1e-9 * a.wall_force(Wall::lower_punch));
+              1e-9 * a.wall_force(Wall::upper_punch));
         CHECK(b.time() == a.time());
         CHECK(b.step_count() == a.step_count());
     }
