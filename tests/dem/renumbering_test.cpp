@@ -93,6 +93,7 @@ TEST_CASE("a renumbered bed steps like the original, particle for particle", "[d
         CHECK(position_error < 1e-12 * 100e-6);
         CHECK(velocity_error < 1e-12 * speed);
         CHECK(spin_error < 1e-12 * spin);
+        REQUIRE(a.wall_force(Wall::upper_punch) > 0.0);  // the punch presses the cloud: the check below can fail
         CHECK(std::abs(b.wall_force(Wall::upper_punch) - a.wall_force(Wall::upper_punch)) <=
               1e-9 * a.wall_force(Wall::upper_punch));
         CHECK(b.time() == a.time());

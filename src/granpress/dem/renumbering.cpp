@@ -15,11 +15,9 @@ std::vector<std::uint32_t> spatial_order(const Particles& particles, double cell
     // A position that is not finite has no cell (and would break the sort's ordering): left as it is.
     for (const Vec3& at : x)
         if (!std::isfinite(at.x) || !std::isfinite(at.y) || !std::isfinite(at.z)) return order;
-    auto cell_of = [&](std::uint32_t i) {
-        return std::array<double, 3>{std::floor(x[i].z / cell), std::floor(x[i].y / cell), std::floor(x[i].x / cell)};
-    };
-    std::vector<std::array<double, 3>> key(x.size());
-    for (std::uint32_t i = 0; i < order.size(); ++i) key[i] = cell_of(i);
+    std::vector<std::array<double, 3>> key;
+    key.reserve(x.size());
+    for (const Vec3& at : x) key.push_back({std::floor(at.z / cell), std::floor(at.y / cell), std::floor(at.x / cell)});
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     return order;
 }

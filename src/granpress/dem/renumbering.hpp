@@ -4,7 +4,8 @@
 // the tall column; the fill then packs it into a bed five times lower, and a block of indices
 // becomes a set of scattered layers. Numbered again in slabs of the bed itself, a thread's
 // particles are its own pairs' particles but at one plane, and neighbours have nearby indices:
-// on the reference bed two threads took 412-414 against 435-448 us per step (one thread: unchanged).
+// on the reference bed two threads took 412-414 against 435-448 us per step while passing data
+// between the cores was dear, 327 against 322 us while it was not (one thread: unchanged).
 // The engine state is carried over whole (every contact keeps its history), so the physics goes
 // on unchanged; only the order of the per-particle sums, hence the round-off, changes.
 #include <cstdint>
