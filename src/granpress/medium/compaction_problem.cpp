@@ -15,10 +15,6 @@ CompactionProblem::CompactionProblem(const MediumModel& model, const DieColumn& 
     for (const auto& p : model.pairs) frictional_ = frictional_ || p.law.tangential.friction > 0.0;
 }
 
-namespace {
-inline bool unloading_form(Phase p) { return p == Phase::unload; }
-}  // namespace
-
 bool CompactionProblem::in_contact(std::size_t k, const CohortPoint& p) const {
     const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
     return p.overlap > contact::touching_overlap(pair.law.normal, history_[k]);
@@ -36,21 +32,6 @@ double CompactionProblem::tangential_force(std::size_t k, const CohortPoint& p, 
     case TangentialMode::slip_backward: return -mu * p.normal.force;
     }
     return 0.0;
-}
-
-// > 0 when sticking is admissible for a cohort sliding in direction `sign` (DESIGN 1.6: stick needs
-// tan θ ≤ μ kn/kt on loading). Derived per unit forward step: the stick rate of T is −kt du, the
-// limit's rate σ μ kn dδ; sticking keeps T inside the cone iff μ kn dδ + σ kt du > 0. Divided by
-// kt (T form) or written for ξ = T/kt (unloading, limit μ (E*/4G*)(δ − δp)), so it stays finite
-// at onset where kn = kt = 0.
-double CompactionProblem::restick_margin(std::size_t k, const CohortPoint& p, double sign) const {
-    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-    const double mu = pair.law.tangential.friction;
-    const double overlap_forward = p.overlap_rate * direction_, slip_forward = p.slip_rate * direction_;
-    double ratio;
-    if (unloading_form(phase_)) ratio = pair.limit_per_stiffness;
-    else ratio = p.tangential_stiffness > 0.0 ? p.normal.stiffness / p.tangential_stiffness : pair.elastic_stiffness_ratio;
-    return mu * ratio * overlap_forward + sign * slip_forward;
 }
 
 BedStress CompactionProblem::bed(double stretch, const double* y, double& sliding, double* ydot, double* g) const {

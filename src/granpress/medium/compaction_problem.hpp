@@ -20,6 +20,9 @@ namespace granpress::medium {
 // The tangential mode a cohort has while in contact (out of contact T = 0 whatever the mode).
 enum class TangentialMode : std::uint8_t { stick, slip_forward, slip_backward };
 
+// Unloading keeps each sticking cohort's state as ξ = T/kt, loading and reloading as T (DESIGN 1.6).
+inline bool unloading_form(Phase p) { return p == Phase::unload; }
+
 class CompactionProblem final : public OdeSystem {
 public:
     CompactionProblem(const MediumModel& model, const DieColumn& die);
@@ -104,5 +107,21 @@ private:
     // The orientation nodes just past the stretch of the last update_modes (begin_phase reads them too).
     std::vector<OrientationPoint> ahead_;
 };
+
+// Inline: settle() asks it of every sliding cohort at every node (8 % of the main job's curve out of line).
+// > 0 when sticking is admissible for a cohort sliding in direction `sign` (DESIGN 1.6: stick needs
+// tan θ ≤ μ kn/kt on loading). Derived per unit forward step: the stick rate of T is −kt du, the
+// limit's rate σ μ kn dδ; sticking keeps T inside the cone iff μ kn dδ + σ kt du > 0. Divided by
+// kt (T form) or written for ξ = T/kt (unloading, limit μ (E*/4G*)(δ − δp)), so it stays finite
+// at onset where kn = kt = 0.
+inline double CompactionProblem::restick_margin(std::size_t k, const CohortPoint& p, double sign) const {
+    const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
+    const double mu = pair.law.tangential.friction;
+    const double overlap_forward = p.overlap_rate * direction_, slip_forward = p.slip_rate * direction_;
+    double ratio;
+    if (unloading_form(phase_)) ratio = pair.limit_per_stiffness;
+    else ratio = p.tangential_stiffness > 0.0 ? p.normal.stiffness / p.tangential_stiffness : pair.elastic_stiffness_ratio;
+    return mu * ratio * overlap_forward + sign * slip_forward;
+}
 
 }  // namespace granpress::medium
