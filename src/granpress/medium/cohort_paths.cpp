@@ -307,6 +307,9 @@ BedSample CohortPaths::advance(double stretch) {
     previous_points_stretch_ = node_points_stretch_;
     orientation_points(model_, stretch, node_points_);
     node_points_stretch_ = stretch;
+    node_ = stretch;
+    // Without friction a cohort has no state along the interval: the bed at the node is all there is.
+    if (!frictional_) return bed_from(stretch, node_points_, advances_);
     for (std::size_t k = 0; k < state_.size(); ++k) {
         start_[k] = state_[k];
         first_checkpoint_[k] = static_cast<std::uint32_t>(checkpoints_.size());
@@ -327,25 +330,30 @@ BedSample CohortPaths::advance(double stretch) {
         const CohortPoint p = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), node_points_[c.orientation]);
         ++advances_;
         double t = 0.0;
-        if (frictional_ && !settle(k, stretch, p, t)) {
+        if (!settle(k, stretch, p, t)) {
             advance_cohort(k, stretch, p);
             t = tangential_force(k, state_[k], stretch, p);
         }
         add_cohort(out.stress, c, p, t);
         if (p.normal.force > 0.0) {
             active += c.weight;
-            if (frictional_ && state_[k].mode != TangentialMode::stick) out.sliding += c.weight;
+            if (state_[k].mode != TangentialMode::stick) out.sliding += c.weight;
         }
     }
-    node_ = stretch;
     return finish(out, active, stretch);
 }
 
 BedSample CohortPaths::bed_at(double stretch) const {
+    orientation_points(model_, stretch, orientations_);
+    long evaluated = 0;
+    return bed_from(stretch, orientations_, evaluated);
+}
+
+BedSample CohortPaths::bed_from(double stretch, const std::vector<OrientationPoint>& points, long& evaluated) const {
     BedSample out;
     double active = 0.0;
     const double min_stretch = std::min(min_stretch_, stretch);
-    orientation_points(model_, stretch, orientations_);
+    long count = 0;
     for (std::size_t k = 0; k < state_.size(); ++k) {
         const Cohort& c = model_.cohorts[k];
         if (!ever_touched(c, min_stretch)) continue;
@@ -354,7 +362,8 @@ BedSample CohortPaths::bed_at(double stretch) const {
             out.stress.fraction_separated += c.weight;
             continue;
         }
-        const CohortPoint p = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), orientations_[c.orientation]);
+        const CohortPoint p = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), points[c.orientation]);
+        ++count;
         const State& s = state_at(k, stretch);
         add_cohort(out.stress, c, p, tangential_force(k, s, stretch, p));
         if (p.normal.force > 0.0) {
@@ -362,6 +371,7 @@ BedSample CohortPaths::bed_at(double stretch) const {
             if (frictional_ && s.mode != TangentialMode::stick) out.sliding += c.weight;
         }
     }
+    evaluated += count;
     return finish(out, active, stretch);
 }
 

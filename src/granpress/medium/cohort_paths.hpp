@@ -85,6 +85,9 @@ private:
     bool find_event(std::size_t k, double end, const CohortPoint& at_end, Event& event, double& value_at_end);
     void record(std::size_t k);
     BedSample finish(BedSample sample, double active, double stretch) const;
+    // The bed at `stretch`, a stretch of the interval last advanced, from the orientation nodes there;
+    // counts the cohorts it evaluates into `evaluated`.
+    BedSample bed_from(double stretch, const std::vector<OrientationPoint>& points, long& evaluated) const;
     bool apart(std::size_t k, double stretch) const { return stretch > apart_[k] + 1e-12; }
 
     const MediumModel& model_;
