@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "colliding_cloud.hpp"
+#include "same_particles.hpp"
 #include "granpress/dem/renumbering.hpp"
 
 using namespace granpress;
@@ -112,12 +113,7 @@ TEST_CASE("renumbering in the same order changes no bit, and a wrong order is re
         a.step();
         b.step();
     }
-    bool identical = true;
-    for (std::size_t i = 0; i < n; ++i)
-        identical = identical && a.particles().position[i].x == b.particles().position[i].x &&
-                    a.particles().position[i].z == b.particles().position[i].z &&
-                    a.particles().angular_velocity[i].y == b.particles().angular_velocity[i].y;
-    CHECK(identical);
+    CHECK(test::same_particles(a.particles(), b.particles()));
     std::vector<std::uint32_t> twice = same;
     twice[1] = 0;
     CHECK_THROWS_AS(renumbered(original.state(), twice), std::invalid_argument);

@@ -13,6 +13,7 @@
 #include "granpress/dem/simulation.hpp"
 #include "granpress/dem/time_step.hpp"
 #include "colliding_cloud.hpp"
+#include "same_particles.hpp"
 #include "test_material.hpp"
 
 using namespace granpress;
@@ -264,17 +265,9 @@ TEST_CASE("one and two threads give the same bed, bit for bit", "[dem][engine][t
             return sim.particles();
         });
     };
-    auto same_bed = [](const Particles& a, const Particles& b) {
-        bool same = a.size() == b.size();
-        for (std::size_t i = 0; same && i < a.size(); ++i)
-            same = a.position[i].x == b.position[i].x && a.position[i].y == b.position[i].y &&
-                   a.position[i].z == b.position[i].z && a.angular_velocity[i].x == b.angular_velocity[i].x &&
-                   a.velocity[i].z == b.velocity[i].z;
-        return same;
-    };
     const Particles one = run(1), two = run(2), again = run(2);
-    CHECK(same_bed(two, again));  // 2 threads, twice: the same bits
-    CHECK(same_bed(one, two));    // fixed-order sums: 1 thread gives the same bits too
+    CHECK(test::same_particles(two, again));  // 2 threads, twice: the same bits
+    CHECK(test::same_particles(one, two));    // fixed-order sums: 1 thread gives the same bits too
 }
 
 TEST_CASE("a die run on threads: 2 threads twice give the same bits, and 1 thread the same curve", "[dem][engine][threads][slow]") {
