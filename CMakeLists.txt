@@ -45,6 +45,16 @@ set(granpress_warnings -Wall -Wextra -Wpedantic)
 # sqrt without the errno path: nothing reads errno, and the root becomes one instruction that the
 # compiler may also vectorise. The same results (IEEE sqrt is correctly rounded either way).
 add_compile_options(-fno-math-errno)
+# No multiply–add contraction: every result is the same doubles on every x86-64 (FMA or not), and each
+# lane of the DEM pair loop gives exactly the scalar law's doubles (core/lanes.hpp).
+add_compile_options(-ffp-contract=off)
+# The host's vector width for the lanes of the DEM pair loop (8 doubles with AVX-512, 4 with AVX2;
+# SSE2's 2 without this). A binary built so runs only on CPUs with the builder's instruction set:
+# -DGRANPRESS_NATIVE=OFF for one to copy to other machines. The results are the same either way.
+option(GRANPRESS_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
+if(GRANPRESS_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(GRANPRESS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # GCC 12 reports false positives inside libstdc++'s <regex> (used by CLI11) under ASan.

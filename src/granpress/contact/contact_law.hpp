@@ -29,14 +29,18 @@ inline constexpr std::string_view model_name(NormalModel model) {
     return "?";
 }
 
-struct ContactLaw {
-    NormalLaw normal;
-    TangentialLaw tangential;
-    RollingLaw rolling;
-    double history_gap = 0.0;
+// One contact's laws, or one contact's per lane (`Real` = Lanes, core/lanes.hpp).
+template <class Real>
+struct BasicContactLaw {
+    BasicNormalLaw<Real> normal;
+    BasicTangentialLaw<Real> tangential;
+    BasicRollingLaw<Real> rolling;
+    Real history_gap = 0.0;
 };
+using ContactLaw = BasicContactLaw<double>;
 
-inline ContactLaw make_contact_law(const PairProperties& pair, NormalModel model, RollingModel rolling) {
+template <class Real>
+[[gnu::always_inline]] inline BasicContactLaw<Real> make_contact_law(const BasicPairProperties<Real>& pair, NormalModel model, RollingModel rolling) {
     return {make_normal_law(pair, model), make_tangential_law(pair), make_rolling_law(pair, rolling),
             pair.history_gap};
 }

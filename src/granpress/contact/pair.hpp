@@ -10,17 +10,20 @@
 
 namespace granpress::contact {
 
-struct PairProperties {
-    double effective_radius = 0.0;         // R*, m
-    double effective_modulus = 0.0;        // E*, Pa
-    double effective_shear_modulus = 0.0;  // G*, Pa
-    double effective_mass = 0.0;           // m*, kg (from the true density)
-    double yield_pressure = 0.0;           // Py of the softer partner, Pa
-    double max_plastic_overlap = std::numeric_limits<double>::infinity();  // δe, m
-    double sliding_friction = 0.0;         // μs (μw for walls)
-    double rolling_friction = 0.0;         // μr, dimensionless
-    double history_gap = 0.0;              // g_hist, m
+// One pair, or one pair per lane (`Real` = Lanes, core/lanes.hpp).
+template <class Real>
+struct BasicPairProperties {
+    Real effective_radius = 0.0;         // R*, m
+    Real effective_modulus = 0.0;        // E*, Pa
+    Real effective_shear_modulus = 0.0;  // G*, Pa
+    Real effective_mass = 0.0;           // m*, kg (from the true density)
+    Real yield_pressure = 0.0;           // Py of the softer partner, Pa
+    Real max_plastic_overlap = std::numeric_limits<double>::infinity();  // δe, m
+    Real sliding_friction = 0.0;         // μs (μw for walls)
+    Real rolling_friction = 0.0;         // μr, dimensionless
+    Real history_gap = 0.0;              // g_hist, m
 };
+using PairProperties = BasicPairProperties<double>;
 
 inline double sphere_mass(const Material& m, double radius) {
     return m.true_density * (4.0 / 3.0) * std::numbers::pi * radius * radius * radius;

@@ -9,47 +9,60 @@
 
 namespace granpress::contact {
 
-struct RollingLaw {
+// `Real`: double for one contact, Lanes for one contact per lane (core/lanes.hpp).
+template <class Real>
+struct BasicRollingLaw {
     RollingModel model = RollingModel::spring_limited;
-    double friction = 0.0;          // μr, dimensionless
-    double effective_radius = 0.0;  // R*
+    Real friction = 0.0;          // μr, dimensionless
+    Real effective_radius = 0.0;  // R*
 };
+using RollingLaw = BasicRollingLaw<double>;
 
-struct RollingHistory {
-    Vec3 torque;  // on the first body
+template <class Real>
+struct BasicRollingHistory {
+    BasicVec3<Real> torque;  // on the first body
 };
+using RollingHistory = BasicRollingHistory<double>;
 
-struct RollingState {
-    Vec3 torque;
-    RollingHistory history;
+template <class Real>
+struct BasicRollingState {
+    BasicVec3<Real> torque;
+    BasicRollingHistory<Real> history;
 };
+using RollingState = BasicRollingState<double>;
 
-inline RollingLaw make_rolling_law(const PairProperties& pair, RollingModel model) {
+template <class Real>
+[[gnu::always_inline]] inline BasicRollingLaw<Real> make_rolling_law(const BasicPairProperties<Real>& pair, RollingModel model) {
     return {model, pair.rolling_friction, pair.effective_radius};
 }
 
-// `relative_angular_velocity` is ω_i − ω_j; `rotation_increment` its integral over the step;
-// `normal_stiffness` the current tangent stiffness of the normal law.
-inline RollingState evaluate_rolling(const RollingLaw& law, const RollingHistory& history, const Vec3& normal,
-                                     const Vec3& relative_angular_velocity, const Vec3& rotation_increment,
-                                     double normal_stiffness, double normal_force) {
-    const double limit = law.friction * law.effective_radius * normal_force;
+template <class Real>
+[[gnu::always_inline]] inline BasicRollingState<Real> evaluate_rolling(const BasicRollingLaw<Real>& law, const BasicRollingHistory<Real>& history,
+                                         const BasicVec3<Real>& normal, const BasicVec3<Real>& relative_angular_velocity,
+                                         const BasicVec3<Real>& rotation_increment, const Real& normal_stiffness,
+                                         const Real& normal_force) {
+    using std::sqrt;
+    using Mask = MaskOf<Real>;
+    const Real limit = law.friction * law.effective_radius * normal_force;
     if (law.model == RollingModel::constant_torque) {
-        const Vec3 rolling = relative_angular_velocity - dot(relative_angular_velocity, normal) * normal;
-        const double speed = norm(rolling);
-        const Vec3 torque = speed > 0.0 ? rolling * (-limit / speed) : Vec3{};
+        const BasicVec3<Real> rolling = relative_angular_velocity - dot(relative_angular_velocity, normal) * normal;
+        const Real speed = norm(rolling);
+        const BasicVec3<Real> torque = select(speed > 0.0, rolling * (-limit / speed), BasicVec3<Real>{});
         return {torque, {torque}};
     }
-    Vec3 torque = history.torque;
-    const double magnitude2 = norm2(torque);
+    BasicVec3<Real> torque = history.torque;
+    const Real magnitude2 = norm2(torque);
     torque -= dot(torque, normal) * normal;
-    const double projected2 = norm2(torque);
-    if (projected2 > 0.0) torque *= std::sqrt(magnitude2 / projected2);
-    const double radius2 = law.effective_radius * law.effective_radius;
-    const double stiffness = 2.25 * normal_stiffness * law.friction * law.friction * radius2;
+    const Real projected2 = norm2(torque);
+    const Mask tilted = projected2 > 0.0;
+    if (any(tilted)) torque = select(tilted, torque * sqrt(magnitude2 / projected2), torque);
+    const Real radius2 = law.effective_radius * law.effective_radius;
+    const Real stiffness = 2.25 * normal_stiffness * law.friction * law.friction * radius2;
     torque -= stiffness * (rotation_increment - dot(rotation_increment, normal) * normal);
-    const double torque2 = norm2(torque);
-    if (torque2 > limit * limit) torque *= torque2 > 0.0 ? limit / std::sqrt(torque2) : 0.0;
+    const Real torque2 = norm2(torque);
+    const Mask limited = torque2 > limit * limit;
+    if (any(limited))
+        torque = select(limited, torque * select(torque2 > 0.0, limit / sqrt(torque2), Real(0.0)), torque);
     return {torque, {torque}};
 }
 

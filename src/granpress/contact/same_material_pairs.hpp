@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "granpress/contact/pair.hpp"
+#include "granpress/core/lanes.hpp"
 #include "granpress/material/material.hpp"
 
 namespace granpress::contact {
@@ -25,18 +26,20 @@ public:
           rolling_friction_(0.5 * (m.rolling_friction + m.rolling_friction)),
           history_gap_factor_(0.5 * (m.history_gap_ratio + m.history_gap_ratio)) {}
 
-    PairProperties operator()(double radius_a, double radius_b) const {
-        PairProperties p;
+    // `Real` = Lanes: one pair per lane, each with the doubles of the scalar call.
+    template <class Real>
+    [[gnu::always_inline]] BasicPairProperties<Real> operator()(const Real& radius_a, const Real& radius_b) const {
+        BasicPairProperties<Real> p;
         p.effective_radius = radius_a * radius_b / (radius_a + radius_b);
         p.effective_modulus = effective_modulus_;
         p.effective_shear_modulus = effective_shear_modulus_;
         // sphere_mass: ((ρ · 4/3) · π) · R · R · R, evaluated left to right as there.
-        const double ma = mass_factor_ * radius_a * radius_a * radius_a;
-        const double mb = mass_factor_ * radius_b * radius_b * radius_b;
+        const Real ma = mass_factor_ * radius_a * radius_a * radius_a;
+        const Real mb = mass_factor_ * radius_b * radius_b * radius_b;
         p.effective_mass = ma * mb / (ma + mb);
         p.yield_pressure = yield_pressure_;
         const double ratio = indentation_ratio_;
-        p.max_plastic_overlap = per_particle_ ? 2.0 * std::min(ratio * radius_a, ratio * radius_b)
+        p.max_plastic_overlap = per_particle_ ? 2.0 * min_of<Real>(ratio * radius_a, ratio * radius_b)
                                               : ratio * p.effective_radius;
         p.sliding_friction = sliding_friction_;
         p.rolling_friction = rolling_friction_;

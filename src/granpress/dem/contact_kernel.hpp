@@ -11,37 +11,44 @@
 
 namespace granpress::dem {
 
-// Everything a contact remembers between steps, one typed history per law.
-struct ContactHistory {
-    contact::NormalHistory normal;
-    contact::TangentialHistory tangential;
-    contact::RollingHistory rolling;
+// Everything a contact remembers between steps, one typed history per law. `Real`: double for one
+// contact, Lanes for one contact per lane (core/lanes.hpp), here and below.
+template <class Real>
+struct BasicContactHistory {
+    contact::BasicNormalHistory<Real> normal;
+    contact::BasicTangentialHistory<Real> tangential;
+    contact::BasicRollingHistory<Real> rolling;
 
-    bool empty() const { return normal.max_overlap <= 0.0; }
+    MaskOf<Real> empty() const { return normal.max_overlap <= 0.0; }
 };
+using ContactHistory = BasicContactHistory<double>;
 
 // Relative motion of the first body against the second over the last step.
-struct ContactKinematics {
-    Vec3 normal;                 // unit, from the first body towards the second
-    double overlap = 0.0;        // δ
-    double approach_speed = 0.0; // (v1 − v2)·n, positive when closing
-    Vec3 slip_increment;         // displacement of the first body's contact point against the second's
-    Vec3 relative_angular_velocity;  // ω1 − ω2
+template <class Real>
+struct BasicContactKinematics {
+    BasicVec3<Real> normal;               // unit, from the first body towards the second
+    Real overlap = 0.0;                   // δ
+    Real approach_speed = 0.0;            // (v1 − v2)·n, positive when closing
+    BasicVec3<Real> slip_increment;       // displacement of the first body's contact point against the second's
+    BasicVec3<Real> relative_angular_velocity;  // ω1 − ω2
 };
+using ContactKinematics = BasicContactKinematics<double>;
 
 // What one evaluation gives besides the updated history (which evaluate_contact writes in place:
 // returning it inside the outcome cost a 168-byte zero fill and copy per contact and step).
-struct ContactOutcome {
-    double normal_force = 0.0;      // law force + damping, ≥ 0, pushes the bodies apart
-    Vec3 tangential_force;          // on the first body
-    Vec3 rolling_torque;            // on the first body (the second gets −M)
-    double bound_stiffness = 0.0;   // kn,el + 3.5 kt for the Gershgorin bound (DESIGN 1.7)
-    contact::Regime regime = contact::Regime::separated;
-    bool sliding = false;
+template <class Real>
+struct BasicContactOutcome {
+    Real normal_force = 0.0;             // law force + damping, ≥ 0, pushes the bodies apart
+    BasicVec3<Real> tangential_force;    // on the first body
+    BasicVec3<Real> rolling_torque;      // on the first body (the second gets −M)
+    Real bound_stiffness = 0.0;          // kn,el + 3.5 kt for the Gershgorin bound (DESIGN 1.7)
+    contact::RegimeOf<Real> regime = contact::regime_value<Real>(contact::Regime::separated);
+    MaskOf<Real> sliding{false};
 
     // Force on the first body.
-    Vec3 force_on_first(const Vec3& n) const { return tangential_force - normal_force * n; }
+    BasicVec3<Real> force_on_first(const BasicVec3<Real>& n) const { return tangential_force - normal_force * n; }
 };
+using ContactOutcome = BasicContactOutcome<double>;
 
 // Recoverable energy of a touching contact from the normal law's force F at overlap δ and the
 // updated history: the Hertz-type branch through the current point holds W = (2/5) F (δ − δ0), δ0
@@ -63,42 +70,61 @@ inline constexpr double sphere_rotation_factor = 3.5;
 // loops: a pair is one long chain of dependent roots and divisions, and only without a call
 // between them can the core overlap one pair's chain with the next (the bench's step on one
 // thread: 1377–1439 µs called, 1252–1342 µs inlined; the same bits).
-[[gnu::always_inline]] inline ContactOutcome evaluate_contact(const contact::ContactLaw& law,
-                                                              ContactHistory& history, const ContactKinematics& k,
-                                                              double effective_mass, double damping_ratio, double dt) {
-    ContactOutcome out;
-    const contact::NormalState s = contact::evaluate_normal(law.normal, k.overlap, history.normal);
+template <class Real>
+[[gnu::always_inline]] inline BasicContactOutcome<Real> evaluate_contact(const contact::BasicContactLaw<Real>& law,
+                                                                         BasicContactHistory<Real>& history,
+                                                                         const BasicContactKinematics<Real>& k,
+                                                                         const Real& effective_mass,
+                                                                         double damping_ratio, double dt) {
+    using std::sqrt;
+    BasicContactOutcome<Real> out;
+    const contact::BasicNormalState<Real> s = contact::evaluate_normal(law.normal, k.overlap, history.normal);
     history.normal = s.history;
     out.regime = s.regime;
-    if (s.regime == contact::Regime::separated) {
-        // Apart: the springs carry nothing; the normal history stays until g_hist (DESIGN 1.2).
+    // Apart: the springs carry nothing; the normal history stays until g_hist (DESIGN 1.2).
+    const MaskOf<Real> separated = s.regime == contact::regime_value<Real>(contact::Regime::separated);
+    if (all(separated)) {
         history.tangential = {};
         history.rolling = {};
         return out;
     }
     // The elastic (unloading) stiffness 2E*a, never the plastic slope (DESIGN 1.7).
-    const double kn_elastic = 2.0 * law.normal.effective_modulus * s.contact_radius;
-    double fn = s.force;
-    if (damping_ratio > 0.0) fn = std::max(0.0, fn + 2.0 * damping_ratio * std::sqrt(effective_mass * kn_elastic) * k.approach_speed);
+    const Real kn_elastic = 2.0 * law.normal.effective_modulus * s.contact_radius;
+    Real fn = s.force;
+    if (damping_ratio > 0.0)
+        fn = max_of(Real(0.0), fn + 2.0 * damping_ratio * sqrt(effective_mass * kn_elastic) * k.approach_speed);
     out.normal_force = fn;
-    const contact::TangentialState t = contact::evaluate_tangential(law.tangential, history.tangential, k.normal,
-                                                                    k.slip_increment, s.contact_radius, s.force);
+    const contact::BasicTangentialState<Real> t = contact::evaluate_tangential(
+        law.tangential, history.tangential, k.normal, k.slip_increment, s.contact_radius, s.force);
     out.tangential_force = t.force;
     out.sliding = t.sliding;
     // Field by field: copied whole, the spring went through the stack and was read back in 16-byte
     // halves of 8-byte stores (failed store forwarding, ~15 % of the engine's pair loop).
     history.tangential.force = t.force;
     history.tangential.stiffness = t.history.stiffness;
-    if (law.rolling.friction > 0.0) {
-        const contact::RollingState r = contact::evaluate_rolling(law.rolling, history.rolling, k.normal,
-                                                                  k.relative_angular_velocity,
-                                                                  k.relative_angular_velocity * dt, s.stiffness, s.force);
-        out.rolling_torque = r.torque;
-        history.rolling = r.history;
+    const MaskOf<Real> rolls = law.rolling.friction > 0.0;
+    if (any(rolls)) {
+        const contact::BasicRollingState<Real> r =
+            contact::evaluate_rolling(law.rolling, history.rolling, k.normal, k.relative_angular_velocity,
+                                      k.relative_angular_velocity * dt, s.stiffness, s.force);
+        out.rolling_torque = select(rolls, r.torque, BasicVec3<Real>{});
+        history.rolling.torque = select(rolls, r.history.torque, BasicVec3<Real>{});
     } else {
         history.rolling = {};
     }
     out.bound_stiffness = kn_elastic + sphere_rotation_factor * t.history.stiffness;
+    if (any(separated)) {  // some lanes only (one contact returned above)
+        const Real zero(0.0);
+        const BasicVec3<Real> none{};
+        out.normal_force = select(separated, zero, out.normal_force);
+        out.tangential_force = select(separated, none, out.tangential_force);
+        out.rolling_torque = select(separated, none, out.rolling_torque);
+        out.bound_stiffness = select(separated, zero, out.bound_stiffness);
+        out.sliding = out.sliding && !separated;
+        history.tangential.force = select(separated, none, history.tangential.force);
+        history.tangential.stiffness = select(separated, zero, history.tangential.stiffness);
+        history.rolling.torque = select(separated, none, history.rolling.torque);
+    }
     return out;
 }
 

@@ -102,66 +102,118 @@ inline contact::PairProperties Simulation::wall_pair(Wall wall, double radius) c
 // writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
 // regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
 // but its overlap.
-void Simulation::evaluate_pairs(long& evaluations) {
+// The pairs k, k + 1, … of one `Real` (one pair, or one per lane), written back pair by pair.
+// Returns how many of them were evaluated (touching, or remembering a contact).
+template <class Real>
+[[gnu::always_inline]] inline long Simulation::evaluate_pair_block(std::size_t k) {
+    using std::sqrt;
+    using Mask = MaskOf<Real>;
     PairContacts& c = s_.pairs;
     const double dt = s_.settings.time_step;
-    const auto& x = s_.particles.position;
-    const auto& v = s_.particles.velocity;
-    const auto& w = s_.particles.angular_velocity;
-    const auto& radius = s_.particles.radius;
-    const auto& mass = s_.particles.mass;
+    const Particles& p = s_.particles;
+    const std::uint32_t* const first = &c.first[k];
+    const std::uint32_t* const second = &c.second[k];
+    auto of_first = [&](const auto& field) { return gather<Real>([&](std::size_t l) { return field[first[l]]; }); };
+    auto of_second = [&](const auto& field) { return gather<Real>([&](std::size_t l) { return field[second[l]]; }); };
+    auto clear = [&](std::size_t q) {
+        if (c.regime[q] == contact::Regime::separated) return;  // zero already (invariant)
+        c.forces[q] = {};
+        c.normal_force[q] = 0.0;
+        c.regime[q] = contact::Regime::separated;
+    };
+    BasicContactHistory<Real> history;
+    history.normal.max_overlap = gather<Real>([&](std::size_t l) { return c.history[k + l].normal.max_overlap; });
+    const BasicVec3<Real> d = gather_vec3<Real>([&](std::size_t l) { return p.position[second[l]]; }) -
+                              gather_vec3<Real>([&](std::size_t l) { return p.position[first[l]]; });
+    const Real radius_i = of_first(p.radius), radius_j = of_second(p.radius);
+    const Real reach = radius_i + radius_j;
+    const Real dist2 = norm2(d);
+    const Mask remembers = !history.empty();
+    const Mask candidate = remembers || !(dist2 >= reach * reach);  // the common miss: a candidate not touching
+    if (!any(candidate)) {
+        for (std::size_t l = 0; l < width_of<Real>; ++l) clear(k + l);
+        return 0;
+    }
+    // Only what the laws read: a Hertz contact never has an unloading branch, and without rolling
+    // friction the rolling spring is zero (evaluate_contact).
+    const bool yields = s_.settings.normal_model != NormalModel::hertz, rolls = material_.rolling_friction > 0.0;
+    if (yields)
+        history.normal.branch = {gather<Real>([&](std::size_t l) { return c.history[k + l].normal.branch.unloading_radius; }),
+                                 gather<Real>([&](std::size_t l) { return c.history[k + l].normal.branch.plastic_overlap; })};
+    history.tangential = {gather_vec3<Real>([&](std::size_t l) { return c.history[k + l].tangential.force; }),
+                          gather<Real>([&](std::size_t l) { return c.history[k + l].tangential.stiffness; })};
+    if (rolls) history.rolling.torque = gather_vec3<Real>([&](std::size_t l) { return c.history[k + l].rolling.torque; });
+    const Real dist = sqrt(dist2);
+    const BasicVec3<Real> normal = d * (1.0 / dist);
+    const Real overlap = reach - dist;  // as pair_overlap()
+    const contact::BasicContactLaw<Real> law =
+        contact::make_contact_law(same_material_(radius_i, radius_j), s_.settings.normal_model, material_.rolling);
+    // DESIGN 1.2: apart by more than g_hist
+    const Mask expired = remembers && contact::history_expired(law.normal, history.normal, overlap, law.history_gap);
+    // Contact point halfway through the overlap: lever arms R − δ/2 from each centre.
+    const Real lever_i = radius_i - 0.5 * overlap, lever_j = radius_j - 0.5 * overlap;
+    BasicContactKinematics<Real> kin;
+    kin.normal = normal;
+    kin.overlap = overlap;
+    const BasicVec3<Real> w_i = gather_vec3<Real>([&](std::size_t l) { return p.angular_velocity[first[l]]; });
+    const BasicVec3<Real> w_j = gather_vec3<Real>([&](std::size_t l) { return p.angular_velocity[second[l]]; });
+    const BasicVec3<Real> dv = gather_vec3<Real>([&](std::size_t l) { return p.velocity[first[l]]; }) -
+                               gather_vec3<Real>([&](std::size_t l) { return p.velocity[second[l]]; });
+    kin.approach_speed = dot(dv, normal);
+    kin.slip_increment = (dv + lever_i * cross(w_i, normal) + lever_j * cross(w_j, normal)) * dt;
+    kin.relative_angular_velocity = w_i - w_j;
+    Real effective_mass(0.0);  // for the damping only (a division per lane)
+    if (s_.settings.damping_ratio > 0.0) {
+        const Real mass_i = of_first(p.mass), mass_j = of_second(p.mass);
+        effective_mass = mass_i * mass_j / (mass_i + mass_j);
+    }
+    const BasicContactOutcome<Real> out = evaluate_contact(law, history, kin, effective_mass, s_.settings.damping_ratio, dt);
+    const BasicVec3<Real> spin = cross(normal, out.tangential_force);
+    const BasicVec3<Real> on_first = out.force_on_first(normal);
+    const BasicVec3<Real> torque_i = lever_i * spin + out.rolling_torque, torque_j = lever_j * spin - out.rolling_torque;
+    for (std::size_t l = 0; l < width_of<Real>; ++l) {
+        const std::size_t q = k + l;
+        if (!lane(candidate, l)) {
+            clear(q);
+            continue;
+        }
+        ContactHistory& h = c.history[q];
+        if (lane(expired, l)) {
+            h = {};
+            clear(q);
+            continue;
+        }
+        // Field by field, from the lanes (see evaluate_contact on copies through the stack).
+        h.normal.max_overlap = lane(history.normal.max_overlap, l);
+        if (yields) {
+            h.normal.branch.unloading_radius = lane(history.normal.branch.unloading_radius, l);
+            h.normal.branch.plastic_overlap = lane(history.normal.branch.plastic_overlap, l);
+        }
+        h.tangential.force = lane(history.tangential.force, l);
+        h.tangential.stiffness = lane(history.tangential.stiffness, l);
+        h.rolling.torque = rolls ? lane(history.rolling.torque, l) : Vec3{};
+        const contact::Regime regime = contact::regime_in_lane<Real>(out.regime, l);
+        if (regime == contact::Regime::separated) {
+            clear(q);
+            continue;
+        }
+        c.forces[q] = {lane(on_first, l), {lane(torque_i, l), lane(torque_j, l)}, lane(out.bound_stiffness, l)};
+        c.normal_force[q] = lane(out.normal_force, l);
+        c.regime[q] = regime;
+    }
+    return count(candidate);
+}
+
+// Lanes of consecutive pairs, then the rest one by one: each pair's doubles are the same either
+// way (core/lanes.hpp), so the result depends on neither the lane width nor the threads' cuts.
+void Simulation::evaluate_pairs(long& evaluations) {
     long local = 0;
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const double start = omp_get_wtime();
-    const ThreadBalance::Range part = pair_balance_.range(thread, team, c.size());
-    for (std::size_t k = part.begin; k < part.end; ++k) {
-        const std::uint32_t i = c.first[k], j = c.second[k];
-        ContactHistory& history = c.history[k];
-        const Vec3 d = x[j] - x[i];
-        const double reach = radius[i] + radius[j];
-        const double dist2 = norm2(d);
-        auto clear = [&] {
-            if (c.regime[k] == contact::Regime::separated) return;  // zero already (invariant)
-            c.forces[k] = {};
-            c.normal_force[k] = 0.0;
-            c.regime[k] = contact::Regime::separated;
-        };
-        if (history.empty() && dist2 >= reach * reach) {  // the common case: a candidate not touching
-            clear();
-            continue;
-        }
-        ++local;
-        const double dist = std::sqrt(dist2);
-        const Vec3 normal = d * (1.0 / dist);
-        const double overlap = reach - dist;  // as pair_overlap()
-        const contact::ContactLaw law =
-            contact::make_contact_law(same_material_(radius[i], radius[j]), s_.settings.normal_model, material_.rolling);
-        if (!history.empty() && contact::history_expired(law.normal, history.normal, overlap, law.history_gap)) {
-            history = {};  // DESIGN 1.2: apart by more than g_hist
-            clear();
-            continue;
-        }
-        // Contact point halfway through the overlap: lever arms R − δ/2 from each centre.
-        const double lever_i = radius[i] - 0.5 * overlap, lever_j = radius[j] - 0.5 * overlap;
-        ContactKinematics kin;
-        kin.normal = normal;
-        kin.overlap = overlap;
-        const Vec3 dv = v[i] - v[j];
-        kin.approach_speed = dot(dv, normal);
-        kin.slip_increment = (dv + lever_i * cross(w[i], normal) + lever_j * cross(w[j], normal)) * dt;
-        kin.relative_angular_velocity = w[i] - w[j];
-        const double effective_mass = mass[i] * mass[j] / (mass[i] + mass[j]);
-        const ContactOutcome out = evaluate_contact(law, history, kin, effective_mass, s_.settings.damping_ratio, dt);
-        if (out.regime == contact::Regime::separated) {
-            clear();
-            continue;
-        }
-        const Vec3 spin = cross(normal, out.tangential_force);
-        c.forces[k] = {out.force_on_first(normal), {lever_i * spin + out.rolling_torque, lever_j * spin - out.rolling_torque},
-                       out.bound_stiffness};
-        c.normal_force[k] = out.normal_force;
-        c.regime[k] = out.regime;
-    }
+    const ThreadBalance::Range part = pair_balance_.range(thread, team, s_.pairs.size());
+    std::size_t k = part.begin;
+    for (; k + lane_count <= part.end; k += lane_count) local += evaluate_pair_block<Lanes>(k);
+    for (; k < part.end; ++k) local += evaluate_pair_block<double>(k);
     pair_balance_.record(thread, team, omp_get_wtime() - start);
 #pragma omp atomic
     evaluations += local;

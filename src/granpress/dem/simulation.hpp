@@ -73,6 +73,8 @@ private:
     // A granule of `radius` against `wall`: the flat punches or the concave die wall (DESIGN 1.1).
     [[gnu::always_inline]] contact::PairProperties wall_pair(Wall wall, double radius) const;
     void evaluate_pairs(long& evaluations);
+    template <class Real>
+    long evaluate_pair_block(std::size_t first_pair);
     void sum_particle_forces(bool kick, long& evaluations, long& unstable);
     void sum_wall_forces();
     // Makes each wall's list again from the current positions and walls, keeping every history.
