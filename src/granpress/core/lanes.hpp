@@ -6,7 +6,17 @@
 // every lane; the build contracts no multiply–add), so each lane gives the scalar call's doubles.
 // Branches become masks: a side is computed only if some lane takes it (`any`), then `select`ed.
 #include <cstddef>
+// GCC 12 warns of a maybe-uninitialised value inside its own AVX-512 intrinsics when simd code is
+// inlined (GCC bug 105593, fixed in GCC 13): a false positive in a system header, silenced there only.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
 #include <experimental/simd>
+#pragma GCC diagnostic pop
+#else
+#include <experimental/simd>
+#endif
 #include <type_traits>
 
 namespace granpress {
