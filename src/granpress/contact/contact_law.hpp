@@ -40,9 +40,9 @@ struct BasicContactLaw {
 using ContactLaw = BasicContactLaw<double>;
 
 template <class Real>
-[[gnu::always_inline]] inline BasicContactLaw<Real> make_contact_law(const BasicPairProperties<Real>& pair, NormalModel model, RollingModel rolling) {
-    return {make_normal_law(pair, model), make_tangential_law(pair), make_rolling_law(pair, rolling),
-            pair.history_gap};
+[[gnu::always_inline]] inline BasicContactLaw<Real> make_contact_law(const BasicPairProperties<Real>& pair,
+                                                                     NormalModel model, RollingModel rolling) {
+    return {make_normal_law(pair, model), make_tangential_law(pair), make_rolling_law(pair, rolling), pair.history_gap};
 }
 
 }  // namespace granpress::contact

@@ -38,8 +38,9 @@ using UnloadingBranch = BasicUnloadingBranch<double>;
 
 using granpress::select;  // not hidden by the overload below
 template <class Mask, class Real>
-[[gnu::always_inline]] inline BasicUnloadingBranch<Real> select(const Mask& take_first, const BasicUnloadingBranch<Real>& first,
-                                  const BasicUnloadingBranch<Real>& second) {
+[[gnu::always_inline]] inline BasicUnloadingBranch<Real> select(const Mask& take_first,
+                                                                const BasicUnloadingBranch<Real>& first,
+                                                                const BasicUnloadingBranch<Real>& second) {
     return {select(take_first, first.unloading_radius, second.unloading_radius),
             select(take_first, first.plastic_overlap, second.plastic_overlap)};
 }
@@ -101,7 +102,8 @@ using NormalState = BasicNormalState<double>;
 // Unloading branch from δm on the plastic line, by the identities of DESIGN 1.2 with x = δm/δy:
 // Rp = R* 2x^{3/2}/(3x−1), δm − δp = δy (3x−1)/(2√x). No cube roots needed.
 template <class Real>
-[[gnu::always_inline]] inline BasicUnloadingBranch<Real> unloading_branch(const BasicNormalLaw<Real>& law, const std::type_identity_t<Real>& max_overlap) {
+[[gnu::always_inline]] inline BasicUnloadingBranch<Real> unloading_branch(
+    const BasicNormalLaw<Real>& law, const std::type_identity_t<Real>& max_overlap) {
     using std::sqrt;
     const Real x = max_overlap / law.yield_overlap;
     const Real sqrt_x = sqrt(x);
@@ -146,8 +148,10 @@ namespace detail {
 // {R*, 0} until δy, the unloading branch of δm after it, the cap's past δe. The plastic line has
 // Hertz's contact radius √(R* δ). So one root serves every lane, whatever its regime.
 template <bool update_history = true, class Real, class CapBranch>
-[[gnu::always_inline]] inline BasicNormalState<Real> evaluate_normal(const BasicNormalLaw<Real>& law, const Real& overlap,
-                                       const BasicNormalHistory<Real>& history, CapBranch&& cap) {
+[[gnu::always_inline]] inline BasicNormalState<Real> evaluate_normal(const BasicNormalLaw<Real>& law,
+                                                                     const Real& overlap,
+                                                                     const BasicNormalHistory<Real>& history,
+                                                                     CapBranch&& cap) {
     using std::sqrt;
     using Mask = MaskOf<Real>;
     BasicNormalHistory<Real> h = history;
@@ -200,8 +204,9 @@ inline double branch_force(const NormalLaw& law, const UnloadingBranch& b, doubl
 }  // namespace detail
 
 template <class Real>
-[[gnu::always_inline]] inline BasicNormalState<Real> evaluate_normal(const BasicNormalLaw<Real>& law, const std::type_identity_t<Real>& overlap,
-                                       const BasicNormalHistory<Real>& history) {
+[[gnu::always_inline]] inline BasicNormalState<Real> evaluate_normal(const BasicNormalLaw<Real>& law,
+                                                                     const std::type_identity_t<Real>& overlap,
+                                                                     const BasicNormalHistory<Real>& history) {
     return detail::evaluate_normal(law, overlap, history, [&law] { return cap_branch(law); });
 }
 // The same doubles, with cap_branch(law) made once by the caller (the medium's pair types keep it:
@@ -238,15 +243,18 @@ inline double normal_force_of(const NormalLaw& law, double overlap, const Normal
 
 // The overlap at which the deformed surfaces touch (0 for a contact that never yielded).
 template <class Real>
-[[gnu::always_inline]] inline Real touching_overlap(const BasicNormalLaw<Real>& law, const BasicNormalHistory<Real>& h) {
+[[gnu::always_inline]] inline Real touching_overlap(const BasicNormalLaw<Real>& law,
+                                                    const BasicNormalHistory<Real>& h) {
     return select(h.max_overlap > law.yield_overlap, h.branch.plastic_overlap, Real(0.0));
 }
 
 // A separated contact forgets its history once its surfaces are apart by more than g_hist
 // (DESIGN 1.2): a physical distance, never the neighbour-list skin.
 template <class Real>
-[[gnu::always_inline]] inline MaskOf<Real> history_expired(const BasicNormalLaw<Real>& law, const BasicNormalHistory<Real>& h,
-                             const std::type_identity_t<Real>& overlap, const std::type_identity_t<Real>& history_gap) {
+[[gnu::always_inline]] inline MaskOf<Real> history_expired(const BasicNormalLaw<Real>& law,
+                                                           const BasicNormalHistory<Real>& h,
+                                                           const std::type_identity_t<Real>& overlap,
+                                                           const std::type_identity_t<Real>& history_gap) {
     return overlap < touching_overlap(law, h) - history_gap;
 }
 

@@ -32,15 +32,16 @@ struct BasicRollingState {
 using RollingState = BasicRollingState<double>;
 
 template <class Real>
-[[gnu::always_inline]] inline BasicRollingLaw<Real> make_rolling_law(const BasicPairProperties<Real>& pair, RollingModel model) {
+[[gnu::always_inline]] inline BasicRollingLaw<Real> make_rolling_law(const BasicPairProperties<Real>& pair,
+                                                                     RollingModel model) {
     return {model, pair.rolling_friction, pair.effective_radius};
 }
 
 template <class Real>
-[[gnu::always_inline]] inline BasicRollingState<Real> evaluate_rolling(const BasicRollingLaw<Real>& law, const BasicRollingHistory<Real>& history,
-                                         const BasicVec3<Real>& normal, const BasicVec3<Real>& relative_angular_velocity,
-                                         const BasicVec3<Real>& rotation_increment, const Real& normal_stiffness,
-                                         const Real& normal_force) {
+[[gnu::always_inline]] inline BasicRollingState<Real> evaluate_rolling(
+    const BasicRollingLaw<Real>& law, const BasicRollingHistory<Real>& history, const BasicVec3<Real>& normal,
+    const BasicVec3<Real>& relative_angular_velocity, const BasicVec3<Real>& rotation_increment,
+    const Real& normal_stiffness, const Real& normal_force) {
     using std::sqrt;
     using Mask = MaskOf<Real>;
     const Real limit = law.friction * law.effective_radius * normal_force;

@@ -20,17 +20,29 @@ struct BasicVec3 {
 using Vec3 = BasicVec3<double>;
 
 template <class Real>
-[[gnu::always_inline]] constexpr BasicVec3<Real> operator+(BasicVec3<Real> a, const BasicVec3<Real>& b) { return a += b; }
+[[gnu::always_inline]] constexpr BasicVec3<Real> operator+(BasicVec3<Real> a, const BasicVec3<Real>& b) {
+    return a += b;
+}
 template <class Real>
-[[gnu::always_inline]] constexpr BasicVec3<Real> operator-(BasicVec3<Real> a, const BasicVec3<Real>& b) { return a -= b; }
+[[gnu::always_inline]] constexpr BasicVec3<Real> operator-(BasicVec3<Real> a, const BasicVec3<Real>& b) {
+    return a -= b;
+}
 template <class Real>
-[[gnu::always_inline]] constexpr BasicVec3<Real> operator-(const BasicVec3<Real>& a) { return {-a.x, -a.y, -a.z}; }
+[[gnu::always_inline]] constexpr BasicVec3<Real> operator-(const BasicVec3<Real>& a) {
+    return {-a.x, -a.y, -a.z};
+}
 template <class Real>
-[[gnu::always_inline]] constexpr BasicVec3<Real> operator*(BasicVec3<Real> a, const std::type_identity_t<Real>& s) { return a *= s; }
+[[gnu::always_inline]] constexpr BasicVec3<Real> operator*(BasicVec3<Real> a, const std::type_identity_t<Real>& s) {
+    return a *= s;
+}
 template <class Real>
-[[gnu::always_inline]] constexpr BasicVec3<Real> operator*(const std::type_identity_t<Real>& s, BasicVec3<Real> a) { return a *= s; }
+[[gnu::always_inline]] constexpr BasicVec3<Real> operator*(const std::type_identity_t<Real>& s, BasicVec3<Real> a) {
+    return a *= s;
+}
 template <class Real>
-[[gnu::always_inline]] constexpr Real dot(const BasicVec3<Real>& a, const BasicVec3<Real>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[gnu::always_inline]] constexpr Real dot(const BasicVec3<Real>& a, const BasicVec3<Real>& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 template <class Real>
 [[gnu::always_inline]] constexpr BasicVec3<Real> cross(const BasicVec3<Real>& a, const BasicVec3<Real>& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -41,10 +53,13 @@ template <class Real>
     return sqrt(dot(a, a));
 }
 template <class Real>
-[[gnu::always_inline]] constexpr Real norm2(const BasicVec3<Real>& a) { return dot(a, a); }
+[[gnu::always_inline]] constexpr Real norm2(const BasicVec3<Real>& a) {
+    return dot(a, a);
+}
 
 template <class Mask, class Real>
-[[gnu::always_inline]] inline BasicVec3<Real> select(const Mask& take_first, const BasicVec3<Real>& first, const BasicVec3<Real>& second) {
+[[gnu::always_inline]] inline BasicVec3<Real> select(const Mask& take_first, const BasicVec3<Real>& first,
+                                                     const BasicVec3<Real>& second) {
     return {select(take_first, first.x, second.x), select(take_first, first.y, second.y),
             select(take_first, first.z, second.z)};
 }

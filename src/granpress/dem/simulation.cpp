@@ -98,10 +98,6 @@ inline contact::PairProperties Simulation::wall_pair(Wall wall, double radius) c
                              : contact::particle_flat_wall(material_, radius);
 }
 
-// Called by every thread of a team (or outside one): each pair is evaluated by one thread and
-// writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
-// regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
-// but its overlap.
 // The pairs k, k + 1, … of one `Real` (one pair, or one per lane), written back pair by pair.
 // Returns how many of them were evaluated (touching, or remembering a contact).
 template <class Real>
@@ -204,8 +200,12 @@ template <class Real>
     return count(candidate);
 }
 
-// Lanes of consecutive pairs, then the rest one by one: each pair's doubles are the same either
-// way (core/lanes.hpp), so the result depends on neither the lane width nor the threads' cuts.
+// Called by every thread of a team (or outside one): each pair is evaluated by one thread and
+// writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
+// regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
+// but its overlap. Lanes of consecutive pairs, then the rest one by one: each pair's doubles are
+// the same either way (core/lanes.hpp), so the result depends on neither the lane width nor the
+// threads' cuts.
 void Simulation::evaluate_pairs(long& evaluations) {
     long local = 0;
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
