@@ -60,6 +60,11 @@ if(GRANPRESS_SANITIZE)
   # GCC 12 reports false positives inside libstdc++'s <regex> (used by CLI11) under ASan.
   add_compile_options($<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
+  # The DEM pair loop one pair at a time: its lanes (core/lanes.hpp) at the sanitizers' -O1 live in
+  # stack memory, whose every access is checked as a region (a die-tiny run took 3.5 min instead of
+  # seconds). The same template code runs at width 1; the lanes of the laws are tested on their own
+  # (tests/dem/contact_kernel_lanes_test.cpp).
+  add_compile_definitions(GRANPRESS_PAIR_LANES=0)
 endif()
 if(GRANPRESS_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage instrumentation for libFuzzer

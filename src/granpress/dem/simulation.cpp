@@ -212,7 +212,9 @@ void Simulation::evaluate_pairs(long& evaluations) {
     const double start = omp_get_wtime();
     const ThreadBalance::Range part = pair_balance_.range(thread, team, s_.pairs.size());
     std::size_t k = part.begin;
+#if !defined(GRANPRESS_PAIR_LANES) || GRANPRESS_PAIR_LANES
     for (; k + lane_count <= part.end; k += lane_count) local += evaluate_pair_block<Lanes>(k);
+#endif
     for (; k < part.end; ++k) local += evaluate_pair_block<double>(k);
     pair_balance_.record(thread, team, omp_get_wtime() - start);
 #pragma omp atomic
