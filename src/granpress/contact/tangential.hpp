@@ -39,17 +39,17 @@ template <class Real>
 
 // kt = (16/3) G* a with a the contact radius of the current normal branch, so kt → 0 as Fn → 0.
 template <class Real>
-[[gnu::always_inline]] inline Real tangential_stiffness(const BasicTangentialLaw<Real>& law, const Real& contact_radius) {
+[[gnu::always_inline]] inline Real tangential_stiffness(const BasicTangentialLaw<Real>& law,
+                                                        const Real& contact_radius) {
     return law.stiffness_per_radius * contact_radius;
 }
 
 // One step of the spring. `normal` is the current unit normal; `slip_increment` the relative
 // tangential displacement of the first body against the second at the contact during the step.
 template <class Real>
-[[gnu::always_inline]] inline BasicTangentialState<Real> evaluate_tangential(const BasicTangentialLaw<Real>& law,
-                                               const BasicTangentialHistory<Real>& history,
-                                               const BasicVec3<Real>& normal, const BasicVec3<Real>& slip_increment,
-                                               const Real& contact_radius, const Real& normal_force) {
+[[gnu::always_inline]] inline BasicTangentialState<Real> evaluate_tangential(
+    const BasicTangentialLaw<Real>& law, const BasicTangentialHistory<Real>& history, const BasicVec3<Real>& normal,
+    const BasicVec3<Real>& slip_increment, const Real& contact_radius, const Real& normal_force) {
     using std::sqrt;
     using Mask = MaskOf<Real>;
     BasicVec3<Real> force = history.force;
