@@ -67,15 +67,7 @@ using NormalLaw = BasicNormalLaw<double>;
 
 // The regime of one contact, or of each lane (its Regime's value as a double).
 template <class Real>
-struct regime_of {
-    using type = Regime;
-};
-template <>
-struct regime_of<Lanes> {
-    using type = Lanes;
-};
-template <class Real>
-using RegimeOf = typename regime_of<Real>::type;
+using RegimeOf = std::conditional_t<std::is_same_v<Real, double>, Regime, Real>;
 
 template <class Real>
 [[gnu::always_inline]] inline RegimeOf<Real> regime_value(Regime r) {
@@ -141,6 +133,22 @@ template <class Real>
 }
 
 namespace detail {
+// The point at overlap δ on a branch F = (4/3) E* √Rp (δ − δp)^{3/2} (seed eqs. 1 and 4): not a
+// contact for stretch δ − δp ≤ 0, where the root is not taken by the callers' results.
+template <class Real>
+struct BranchPoint {
+    Real stretch, contact_radius, stiffness, force;
+};
+template <class Real>
+[[gnu::always_inline]] inline BranchPoint<Real> branch_point(const BasicNormalLaw<Real>& law,
+                                                             const BasicUnloadingBranch<Real>& b, const Real& overlap) {
+    using std::sqrt;
+    const Real stretch = overlap - b.plastic_overlap;
+    const Real contact_radius = sqrt(b.unloading_radius * stretch);
+    const Real stiffness = 2.0 * law.effective_modulus * contact_radius;
+    return {stretch, contact_radius, stiffness, (2.0 / 3.0) * stiffness * stretch};
+}
+
 // `cap()` gives cap_branch(law): made on the way past δe only, or kept by the caller. With
 // `update_history` false the history comes back as given: the same force, stiffness, contact radius
 // and regime, without the new unloading branch on the plastic line (three divisions and a root).
@@ -152,7 +160,6 @@ template <bool update_history = true, class Real, class CapBranch>
                                                                      const Real& overlap,
                                                                      const BasicNormalHistory<Real>& history,
                                                                      CapBranch&& cap) {
-    using std::sqrt;
     using Mask = MaskOf<Real>;
     BasicNormalHistory<Real> h = history;
     const Mask loading = overlap > h.max_overlap;  // virgin loading, or reloading past δm
@@ -173,10 +180,8 @@ template <bool update_history = true, class Real, class CapBranch>
     if constexpr (update_history) {
         if (any(plastic)) h.branch = select(plastic, unloading_branch(law, overlap), h.branch);
     }
-    const Real stretch = overlap - branch.plastic_overlap;
-    Real contact_radius = sqrt(branch.unloading_radius * stretch);
-    Real stiffness = 2.0 * law.effective_modulus * contact_radius;
-    Real force = (2.0 / 3.0) * stiffness * stretch;  // seed eqs. 1 and 4
+    const BranchPoint<Real> point = branch_point(law, branch, overlap);
+    Real contact_radius = point.contact_radius, stiffness = point.stiffness, force = point.force;
     RegimeOf<Real> regime = select(!yielded, regime_value<Real>(Regime::elastic),
                                    select(reached >= law.max_plastic_overlap, regime_value<Real>(Regime::capped),
                                           regime_value<Real>(Regime::unloading)));
@@ -185,7 +190,7 @@ template <bool update_history = true, class Real, class CapBranch>
         stiffness = select(plastic, law.plastic_stiffness, stiffness);
         regime = select(plastic, regime_value<Real>(Regime::plastic), regime);
     }
-    const Mask apart = stretch <= 0.0;  // never on the plastic line, which lies beyond δy
+    const Mask apart = point.stretch <= 0.0;  // never on the plastic line, which lies beyond δy
     if (any(apart)) {
         force = select(apart, Real(0.0), force);
         stiffness = select(apart, Real(0.0), stiffness);
@@ -195,12 +200,6 @@ template <bool update_history = true, class Real, class CapBranch>
     return {force, stiffness, contact_radius, regime, h};
 }
 
-inline double branch_force(const NormalLaw& law, const UnloadingBranch& b, double overlap) {
-    const double stretch = overlap - b.plastic_overlap;
-    if (stretch <= 0.0) return 0.0;
-    const double stiffness = 2.0 * law.effective_modulus * std::sqrt(b.unloading_radius * stretch);
-    return (2.0 / 3.0) * stiffness * stretch;  // seed eq. 4
-}
 }  // namespace detail
 
 template <class Real>
@@ -228,14 +227,13 @@ inline NormalState evaluate_normal_given_history(const NormalLaw& law, const Unl
 // bit), for outputs computed after the step from what the engine keeps.
 inline double normal_force_of(const NormalLaw& law, double overlap, const NormalHistory& history, Regime regime) {
     switch (regime) {
-    case Regime::elastic: {  // seed eq. 1, as in evaluate_normal
-        const double a = std::sqrt(law.effective_radius * overlap);
-        const double stiffness = 2.0 * law.effective_modulus * a;
-        return (2.0 / 3.0) * stiffness * overlap;
-    }
+    case Regime::elastic: return detail::branch_point(law, UnloadingBranch{law.effective_radius, 0.0}, overlap).force;
     case Regime::plastic: return law.yield_force + law.plastic_stiffness * (overlap - law.yield_overlap);  // seed eq. 3
     case Regime::unloading:
-    case Regime::capped: return detail::branch_force(law, history.branch, overlap);
+    case Regime::capped: {
+        const detail::BranchPoint<double> point = detail::branch_point(law, history.branch, overlap);
+        return point.stretch <= 0.0 ? 0.0 : point.force;
+    }
     case Regime::separated: return 0.0;
     }
     return 0.0;

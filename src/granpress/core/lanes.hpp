@@ -20,6 +20,7 @@
 #include <experimental/simd>
 #endif
 #include <type_traits>
+#include <utility>
 
 namespace granpress {
 
@@ -30,15 +31,7 @@ inline constexpr std::size_t lane_count = Lanes::size();
 
 // The truth type of comparisons of `Real`: bool for double, a mask for Lanes.
 template <class Real>
-struct mask_of {
-    using type = bool;
-};
-template <>
-struct mask_of<Lanes> {
-    using type = LaneMask;
-};
-template <class Real>
-using MaskOf = typename mask_of<Real>::type;
+using MaskOf = decltype(std::declval<const Real&>() < std::declval<const Real&>());
 
 template <class T>
     requires(std::is_arithmetic_v<T> || std::is_enum_v<T>)
