@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "granpress/core/lanes.hpp"
 #include "granpress/material/material.hpp"
 
 namespace granpress::contact {
@@ -34,23 +35,6 @@ inline double modulus_term(const Material& m) {
     return (1.0 - m.poisson_ratio * m.poisson_ratio) / m.young_modulus;
 }
 inline double shear_term(const Material& m) { return (2.0 - m.poisson_ratio) / m.shear_modulus(); }
-
-// A rigid wall indents only the particle: its plastic limit is the particle's own (DESIGN 1.3).
-inline PairProperties wall_pair(const Material& m, double radius, double effective_radius) {
-    PairProperties p;
-    p.effective_radius = effective_radius;
-    p.effective_modulus = 1.0 / modulus_term(m);
-    p.effective_shear_modulus = 1.0 / shear_term(m);
-    p.effective_mass = sphere_mass(m, radius);
-    p.yield_pressure = m.yield_pressure;
-    p.max_plastic_overlap = m.delta_e_rule == DeltaERule::per_particle
-                                ? m.max_plastic_indentation_ratio * radius
-                                : m.max_plastic_indentation_ratio * effective_radius;
-    p.sliding_friction = m.wall_friction;
-    p.rolling_friction = m.rolling_friction;
-    p.history_gap = m.history_gap_ratio * effective_radius;
-    return p;
-}
 }  // namespace detail
 
 inline PairProperties particle_pair(const Material& a, double radius_a, const Material& b, double radius_b) {
@@ -74,15 +58,60 @@ inline PairProperties particle_pair(const Material& a, double radius_a, const Ma
     return p;
 }
 
-// Flat punch face: R* = R1.
-inline PairProperties particle_flat_wall(const Material& m, double radius) {
-    return detail::wall_pair(m, radius, radius);
-}
+// A granule against a rigid wall, with its material's terms worked out once: the DEM engine makes a
+// wall law per contact and step, one contact per lane (`Real` = Lanes) or one alone. A rigid wall
+// indents only the particle: its plastic limit is the particle's own (DESIGN 1.3).
+class WallPairs {
+public:
+    explicit WallPairs(const Material& m)
+        : effective_modulus_(1.0 / detail::modulus_term(m)),
+          effective_shear_modulus_(1.0 / detail::shear_term(m)),
+          mass_factor_(m.true_density * (4.0 / 3.0) * std::numbers::pi),
+          yield_pressure_(m.yield_pressure),
+          indentation_ratio_(m.max_plastic_indentation_ratio),
+          per_particle_(m.delta_e_rule == DeltaERule::per_particle),
+          wall_friction_(m.wall_friction),
+          rolling_friction_(m.rolling_friction),
+          history_gap_ratio_(m.history_gap_ratio) {}
 
-// Inside a cylinder of radius Rd the surface has relative radii R1·Rd/(Rd−R1) and R1; their
-// geometric mean is R* = R1/√(1 − R1/Rd) (DESIGN 1.1; 1/R1 − 1/Rd would be a spherical cavity).
+    // Flat punch face: R* = R1.
+    template <class Real>
+    [[gnu::always_inline]] BasicPairProperties<Real> flat(const Real& radius) const {
+        return against(radius, radius);
+    }
+    // Inside a cylinder of radius Rd the surface has relative radii R1·Rd/(Rd−R1) and R1; their
+    // geometric mean is R* = R1/√(1 − R1/Rd) (DESIGN 1.1; 1/R1 − 1/Rd would be a spherical cavity).
+    template <class Real>
+    [[gnu::always_inline]] BasicPairProperties<Real> die(const Real& radius, double die_radius) const {
+        using std::sqrt;
+        return against(radius, radius / sqrt(1.0 - radius / die_radius));
+    }
+
+private:
+    template <class Real>
+    [[gnu::always_inline]] BasicPairProperties<Real> against(const Real& radius, const Real& effective_radius) const {
+        BasicPairProperties<Real> p;
+        p.effective_radius = effective_radius;
+        p.effective_modulus = effective_modulus_;
+        p.effective_shear_modulus = effective_shear_modulus_;
+        p.effective_mass = mass_factor_ * radius * radius * radius;  // sphere_mass, left to right as there
+        p.yield_pressure = yield_pressure_;
+        p.max_plastic_overlap = per_particle_ ? indentation_ratio_ * radius : indentation_ratio_ * effective_radius;
+        p.sliding_friction = wall_friction_;
+        p.rolling_friction = rolling_friction_;
+        p.history_gap = history_gap_ratio_ * effective_radius;
+        return p;
+    }
+
+    double effective_modulus_, effective_shear_modulus_, mass_factor_, yield_pressure_, indentation_ratio_;
+    bool per_particle_;
+    double wall_friction_, rolling_friction_, history_gap_ratio_;
+};
+
+inline PairProperties particle_flat_wall(const Material& m, double radius) { return WallPairs(m).flat(radius); }
+
 inline PairProperties particle_die_wall(const Material& m, double radius, double die_radius) {
-    return detail::wall_pair(m, radius, radius / std::sqrt(1.0 - radius / die_radius));
+    return WallPairs(m).die(radius, die_radius);
 }
 
 }  // namespace granpress::contact

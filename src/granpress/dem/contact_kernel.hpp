@@ -23,6 +23,46 @@ struct BasicContactHistory {
 };
 using ContactHistory = BasicContactHistory<double>;
 
+// Which history fields a run's laws read: a Hertz contact never has an unloading branch, and
+// without rolling friction the rolling spring is zero (evaluate_contact). A loop over contacts in
+// lanes gathers and stores only these.
+struct HistoryFields {
+    bool branch = true, rolling = true;
+};
+
+// Lane by lane from history_of(l) (a ContactHistory): first the maximum overlap alone, which tells
+// the contacts that may act from those apart for good ...
+template <class Real, class HistoryOf>
+[[gnu::always_inline]] inline Real gather_max_overlap(HistoryOf&& history_of) {
+    return gather<Real>([&](std::size_t l) { return history_of(l).normal.max_overlap; });
+}
+// ... then the rest of `h`, for contacts that may act.
+template <class Real, class HistoryOf>
+[[gnu::always_inline]] inline void gather_rest_of_history(BasicContactHistory<Real>& h, HistoryOf&& history_of,
+                                                          HistoryFields fields) {
+    if (fields.branch)
+        h.normal.branch = {gather<Real>([&](std::size_t l) { return history_of(l).normal.branch.unloading_radius; }),
+                           gather<Real>([&](std::size_t l) { return history_of(l).normal.branch.plastic_overlap; })};
+    h.tangential = {gather_vec3<Real>([&](std::size_t l) { return history_of(l).tangential.force; }),
+                    gather<Real>([&](std::size_t l) { return history_of(l).tangential.stiffness; })};
+    if (fields.rolling) h.rolling.torque = gather_vec3<Real>([&](std::size_t l) { return history_of(l).rolling.torque; });
+}
+
+// Lane l of `lanes` into `h`, field by field: copied whole, the history went through the stack and was
+// read back in halves (see evaluate_contact). Fields the laws do not read keep their value.
+template <class Real>
+[[gnu::always_inline]] inline void store_lane(ContactHistory& h, const BasicContactHistory<Real>& lanes, std::size_t l,
+                                              HistoryFields fields) {
+    h.normal.max_overlap = lane(lanes.normal.max_overlap, l);
+    if (fields.branch) {
+        h.normal.branch.unloading_radius = lane(lanes.normal.branch.unloading_radius, l);
+        h.normal.branch.plastic_overlap = lane(lanes.normal.branch.plastic_overlap, l);
+    }
+    h.tangential.force = lane(lanes.tangential.force, l);
+    h.tangential.stiffness = lane(lanes.tangential.stiffness, l);
+    h.rolling.torque = fields.rolling ? lane(lanes.rolling.torque, l) : Vec3{};
+}
+
 // Relative motion of the first body against the second over the last step.
 template <class Real>
 struct BasicContactKinematics {

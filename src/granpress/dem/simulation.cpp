@@ -14,7 +14,7 @@ namespace granpress::dem {
 
 Simulation::Simulation(const Material& material, const EngineSettings& settings, const DieWalls& walls,
                        Particles particles)
-    : material_(material), same_material_(material) {
+    : material_(material), same_material_(material), wall_pairs_(material) {
     s_.settings = settings;
     s_.walls = walls;
     s_.particles = std::move(particles);
@@ -26,7 +26,7 @@ Simulation::Simulation(const Material& material, const EngineSettings& settings,
 
 // The wall lists are made again from the state: which particles they hold is no result.
 Simulation::Simulation(const Material& material, SimulationState state)
-    : material_(material), same_material_(material), s_(std::move(state)) {
+    : material_(material), same_material_(material), wall_pairs_(material), s_(std::move(state)) {
     if (!(s_.settings.time_step > 0.0)) throw NumericalError("DEM time step must be positive");
     rebuild_wall_lists();
 }
@@ -78,6 +78,7 @@ void Simulation::rebuild_wall_lists() {
             o += listed;
         }
         old = std::move(fresh);
+        wall_loads_[wi].assign(old.size(), {});
     }
     walls_at_lists_ = s_.walls;
 }
@@ -92,10 +93,8 @@ bool Simulation::threaded() const {
     return static_cast<long>(s_.particles.size()) >= s_.settings.parallel_threshold;
 }
 
-// Inline: the wall loop of sum_particle_forces calls it per contact and step.
-inline contact::PairProperties Simulation::wall_pair(Wall wall, double radius) const {
-    return wall == Wall::die ? contact::particle_die_wall(material_, radius, s_.walls.die_radius)
-                             : contact::particle_flat_wall(material_, radius);
+HistoryFields Simulation::history_fields() const {
+    return {s_.settings.normal_model != NormalModel::hertz, material_.rolling_friction > 0.0};
 }
 
 // The pairs k, k + 1, … of one `Real` (one pair, or one per lane), written back pair by pair.
@@ -117,8 +116,9 @@ template <class Real>
         c.normal_force[q] = 0.0;
         c.regime[q] = contact::Regime::separated;
     };
+    auto history_of = [&](std::size_t l) -> const ContactHistory& { return c.history[k + l]; };
     BasicContactHistory<Real> history;
-    history.normal.max_overlap = gather<Real>([&](std::size_t l) { return c.history[k + l].normal.max_overlap; });
+    history.normal.max_overlap = gather_max_overlap<Real>(history_of);
     const BasicVec3<Real> d = gather_vec3<Real>([&](std::size_t l) { return p.position[second[l]]; }) -
                               gather_vec3<Real>([&](std::size_t l) { return p.position[first[l]]; });
     const Real radius_i = of_first(p.radius), radius_j = of_second(p.radius);
@@ -130,15 +130,8 @@ template <class Real>
         for (std::size_t l = 0; l < width_of<Real>; ++l) clear(k + l);
         return 0;
     }
-    // Only what the laws read: a Hertz contact never has an unloading branch, and without rolling
-    // friction the rolling spring is zero (evaluate_contact).
-    const bool yields = s_.settings.normal_model != NormalModel::hertz, rolls = material_.rolling_friction > 0.0;
-    if (yields)
-        history.normal.branch = {gather<Real>([&](std::size_t l) { return c.history[k + l].normal.branch.unloading_radius; }),
-                                 gather<Real>([&](std::size_t l) { return c.history[k + l].normal.branch.plastic_overlap; })};
-    history.tangential = {gather_vec3<Real>([&](std::size_t l) { return c.history[k + l].tangential.force; }),
-                          gather<Real>([&](std::size_t l) { return c.history[k + l].tangential.stiffness; })};
-    if (rolls) history.rolling.torque = gather_vec3<Real>([&](std::size_t l) { return c.history[k + l].rolling.torque; });
+    const HistoryFields fields = history_fields();
+    gather_rest_of_history(history, history_of, fields);
     const Real dist = sqrt(dist2);
     const BasicVec3<Real> normal = d * (1.0 / dist);
     const Real overlap = reach - dist;  // as pair_overlap()
@@ -179,15 +172,7 @@ template <class Real>
             clear(q);
             continue;
         }
-        // Field by field, from the lanes (see evaluate_contact on copies through the stack).
-        h.normal.max_overlap = lane(history.normal.max_overlap, l);
-        if (yields) {
-            h.normal.branch.unloading_radius = lane(history.normal.branch.unloading_radius, l);
-            h.normal.branch.plastic_overlap = lane(history.normal.branch.plastic_overlap, l);
-        }
-        h.tangential.force = lane(history.tangential.force, l);
-        h.tangential.stiffness = lane(history.tangential.stiffness, l);
-        h.rolling.torque = rolls ? lane(history.rolling.torque, l) : Vec3{};
+        store_lane(h, history, l, fields);
         const contact::Regime regime = contact::regime_in_lane<Real>(out.regime, l);
         if (regime == contact::Regime::separated) {
             clear(q);
@@ -221,11 +206,110 @@ void Simulation::evaluate_pairs(long& evaluations) {
     evaluations += local;
 }
 
-// Called by every thread of a team (or outside one), after all pairs are evaluated: sums each
-// particle's contacts in its fixed order, adds its wall contacts and, with `kick`, gives it the
-// second half kick of velocity Verlet. `unstable` becomes the lowest particle index that violates
-// the stability bound (DESIGN 1.7), if `kick` and the check is on. No barrier at the end. A wall
-// contact keeps the same invariant as the pairs: separated ⇒ zero force and energy.
+// The entries k, k + 1, … of `wall`'s list of one `Real`, as evaluate_pair_block does the pairs:
+// each contact's history, normal force and regime updated and what it adds to its particle put in
+// wall_loads_ (zero when apart). Returns how many were evaluated (touching, or remembering a contact).
+template <class Real>
+[[gnu::always_inline]] inline long Simulation::evaluate_wall_block(Wall wall, std::size_t k) {
+    using Mask = MaskOf<Real>;
+    WallContacts& wc = s_.wall[static_cast<int>(wall)];
+    WallLoad* const load = &wall_loads_[static_cast<int>(wall)][k];
+    const std::uint32_t* const particle = &wc.particle[k];
+    const Particles& p = s_.particles;
+    const double dt = s_.settings.time_step;
+    auto of_particle = [&](const auto& field) {
+        return gather<Real>([&](std::size_t l) { return field[particle[l]]; });
+    };
+    auto vec3_of_particle = [&](const std::vector<Vec3>& field) {
+        return gather_vec3<Real>([&](std::size_t l) { return field[particle[l]]; });
+    };
+    auto clear = [&](std::size_t l) {
+        load[l] = {};
+        if (wc.regime[k + l] == contact::Regime::separated) return;  // zero already (invariant)
+        wc.normal_force[k + l] = 0.0;
+        wc.regime[k + l] = contact::Regime::separated;
+    };
+    auto history_of = [&](std::size_t l) -> const ContactHistory& { return wc.history[k + l]; };
+    BasicContactHistory<Real> history;
+    history.normal.max_overlap = gather_max_overlap<Real>(history_of);
+    const Real radius = of_particle(p.radius);
+    const BasicWallGeometry<Real> g = wall_geometry(s_.walls, wall, vec3_of_particle(p.position), radius);
+    const Mask remembers = !history.empty();
+    const Mask candidate = remembers || !(g.overlap <= 0.0);
+    if (!any(candidate)) {
+        for (std::size_t l = 0; l < width_of<Real>; ++l) clear(l);
+        return 0;
+    }
+    const HistoryFields fields = history_fields();
+    gather_rest_of_history(history, history_of, fields);
+    const contact::BasicContactLaw<Real> law =
+        contact::make_contact_law(wall_pair(wall, radius), s_.settings.normal_model, material_.rolling);
+    const Mask expired = remembers && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap);
+    // A rigid wall: the contact point is on its surface, R − δ from the centre.
+    const Real lever = radius - g.overlap;
+    const BasicVec3<Real> spin = vec3_of_particle(p.angular_velocity);
+    const BasicVec3<Real> dv = vec3_of_particle(p.velocity) - g.wall_velocity;
+    BasicContactKinematics<Real> kin;
+    kin.normal = g.normal;
+    kin.overlap = g.overlap;
+    kin.approach_speed = dot(dv, g.normal);
+    kin.slip_increment = (dv + lever * cross(spin, g.normal)) * dt;
+    kin.relative_angular_velocity = spin;
+    const Real mass = s_.settings.damping_ratio > 0.0 ? of_particle(p.mass) : Real(0.0);  // for the damping only
+    const BasicContactOutcome<Real> out = evaluate_contact(law, history, kin, mass, s_.settings.damping_ratio, dt);
+    const BasicVec3<Real> force = out.force_on_first(g.normal);  // as wall_contact_force()
+    const BasicVec3<Real> torque = lever * cross(g.normal, out.tangential_force) + out.rolling_torque;
+    for (std::size_t l = 0; l < width_of<Real>; ++l) {
+        if (!lane(candidate, l)) {
+            clear(l);
+            continue;
+        }
+        ContactHistory& h = wc.history[k + l];
+        if (lane(expired, l)) {
+            h = {};
+            clear(l);
+            continue;
+        }
+        store_lane(h, history, l, fields);
+        const contact::Regime regime = contact::regime_in_lane<Real>(out.regime, l);
+        if (regime == contact::Regime::separated) {
+            clear(l);
+            continue;
+        }
+        load[l] = {lane(force, l), lane(torque, l), lane(out.bound_stiffness, l)};
+        wc.normal_force[k + l] = lane(out.normal_force, l);
+        wc.regime[k + l] = regime;
+    }
+    return count(candidate);
+}
+
+// Lanes, then the rest one by one, as evaluate_pairs. A wall switched off keeps its histories.
+long Simulation::evaluate_wall_entries(Wall wall, std::size_t begin, std::size_t end) {
+    const int wi = static_cast<int>(wall);
+    if (!s_.walls.is_on(wall)) {
+        WallContacts& wc = s_.wall[wi];
+        for (std::size_t k = begin; k < end; ++k) {
+            wall_loads_[wi][k] = {};
+            wc.normal_force[k] = 0.0;
+            wc.regime[k] = contact::Regime::separated;
+        }
+        return 0;
+    }
+    long evaluated = 0;
+    std::size_t k = begin;
+#if !defined(GRANPRESS_PAIR_LANES) || GRANPRESS_PAIR_LANES
+    for (; k + lane_count <= end; k += lane_count) evaluated += evaluate_wall_block<Lanes>(wall, k);
+#endif
+    for (; k < end; ++k) evaluated += evaluate_wall_block<double>(wall, k);
+    return evaluated;
+}
+
+// Called by every thread of a team (or outside one), after all pairs are evaluated: evaluates the
+// wall contacts of its particles, sums each particle's contacts in its fixed order (pairs, then the
+// walls in order) and, with `kick`, gives it the second half kick of velocity Verlet. `unstable`
+// becomes the lowest particle index that violates the stability bound (DESIGN 1.7), if `kick` and
+// the check is on. No barrier at the end. A wall contact keeps the same invariant as the pairs:
+// separated ⇒ zero force and energy.
 void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstable) {
     const auto n = static_cast<long>(s_.particles.size());
     const double dt = s_.settings.time_step, half = 0.5 * dt;
@@ -237,81 +321,42 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const double start = omp_get_wtime();
     const ThreadBalance::Range part = particle_balance_.range(thread, team, p.size());
-    // Each wall's entries for this thread's particles start here (the lists are in particle order).
-    std::array<std::size_t, wall_count> next{};
+    // Each wall's entries for this thread's particles (the lists are in particle order).
+    std::array<std::size_t, wall_count> next{}, end{};
     for (int wi = 0; wi < wall_count; ++wi) {
         const auto& listed = s_.wall[wi].particle;
-        next[wi] = static_cast<std::size_t>(
-            std::lower_bound(listed.begin(), listed.end(), static_cast<std::uint32_t>(part.begin)) - listed.begin());
+        auto entry_of = [&](std::size_t i) {
+            return static_cast<std::size_t>(
+                std::lower_bound(listed.begin(), listed.end(), static_cast<std::uint32_t>(i)) - listed.begin());
+        };
+        next[wi] = entry_of(part.begin);
+        end[wi] = entry_of(part.end);
+        local += evaluate_wall_entries(static_cast<Wall>(wi), next[wi], end[wi]);
     }
-    // Wall laws depend only on the particle's radius: made when a particle touches a wall.
     for (long i = static_cast<long>(part.begin); i < static_cast<long>(part.end); ++i) {
         Vec3 force = p.mass[i] * s_.settings.gravity;
         Vec3 torque{};
         double stiffness = 0.0;
-        // Without branches: about half the candidates are apart, unpredictably, and a pair apart
-        // holds +0.0 forces (the invariant of evaluate_pairs), which change no sum that starts at
-        // +0.0 (round to nearest never makes −0.0 from it): the same bits as skipping them. Which
-        // end of its pair a particle is, is as unpredictable: the end indexes the sign and the
-        // torque (F·(−1) is −F exactly) instead of choosing between them.
+        // Without branches: about half the candidates are apart, unpredictably, and a contact apart
+        // holds +0.0 forces (the invariant of evaluate_pairs and evaluate_wall_block), which change no
+        // sum that starts at +0.0 (round to nearest never makes −0.0 from it): the same bits as
+        // skipping them. Which end of its pair a particle is, is as unpredictable: the end indexes the
+        // sign and the torque (F·(−1) is −F exactly) instead of choosing between them.
         constexpr double sign_of_end[2] = {1.0, -1.0};
         for (std::uint32_t e = c.particle_offset[i]; e < c.particle_offset[i + 1]; ++e) {
             const std::uint32_t entry = c.particle_entry[e];
             const PairForces& f = c.forces[entry >> 1];
-            const std::uint32_t end = ~entry & 1u;  // 0: the first particle, 1: the second
-            force += f.on_first * sign_of_end[end];
-            torque += f.torque[end];
+            const std::uint32_t end_of_pair = ~entry & 1u;  // 0: the first particle, 1: the second
+            force += f.on_first * sign_of_end[end_of_pair];
+            torque += f.torque[end_of_pair];
             stiffness += f.bound_stiffness;
         }
         for (int wi = 0; wi < wall_count; ++wi) {
-            WallContacts& wc = s_.wall[wi];
-            if (next[wi] == wc.size() || wc.particle[next[wi]] != i) continue;  // off the list: apart, no history
-            const std::size_t k = next[wi]++;
-            const Wall wall = static_cast<Wall>(wi);
-            ContactHistory& history = wc.history[k];
-            const bool remembers = !history.empty();
-            auto clear = [&] {
-                if (wc.regime[k] == contact::Regime::separated) return;  // zero already (invariant)
-                wc.normal_force[k] = 0.0;
-                wc.regime[k] = contact::Regime::separated;
-            };
-            if (!s_.walls.is_on(wall) || (!remembers && clearly_apart(s_.walls, wall, p.position[i], p.radius[i]))) {
-                clear();
-                continue;
-            }
-            const WallGeometry g = wall_geometry(s_.walls, wall, p.position[i], p.radius[i]);
-            if (g.overlap <= 0.0 && !remembers) {
-                clear();
-                continue;
-            }
-            ++local;
-            const contact::ContactLaw law =
-                contact::make_contact_law(wall_pair(wall, p.radius[i]), s_.settings.normal_model, material_.rolling);
-            if (remembers && contact::history_expired(law.normal, history.normal, g.overlap, law.history_gap)) {
-                history = {};
-                clear();
-                continue;
-            }
-            // A rigid wall: the contact point is on its surface, R − δ from the centre.
-            const double lever = p.radius[i] - g.overlap;
-            ContactKinematics kin;
-            kin.normal = g.normal;
-            kin.overlap = g.overlap;
-            const Vec3 dv = p.velocity[i] - g.wall_velocity;
-            kin.approach_speed = dot(dv, g.normal);
-            kin.slip_increment = (dv + lever * cross(p.angular_velocity[i], g.normal)) * dt;
-            kin.relative_angular_velocity = p.angular_velocity[i];
-            const ContactOutcome out = evaluate_contact(law, history, kin, p.mass[i], s_.settings.damping_ratio, dt);
-            if (out.regime == contact::Regime::separated) {
-                clear();
-                continue;
-            }
-            const Vec3 f = out.force_on_first(g.normal);  // as wall_contact_force()
-            force += f;
-            torque += lever * cross(g.normal, out.tangential_force) + out.rolling_torque;
-            stiffness += out.bound_stiffness;
-            wc.normal_force[k] = out.normal_force;
-            wc.regime[k] = out.regime;
+            if (next[wi] == end[wi] || s_.wall[wi].particle[next[wi]] != i) continue;  // off the list: apart
+            const WallLoad& w = wall_loads_[wi][next[wi]++];
+            force += w.force;
+            torque += w.torque;
+            stiffness += w.bound_stiffness;
         }
         p.force[i] = force;
         p.torque[i] = torque;
@@ -453,6 +498,7 @@ std::size_t Simulation::memory_bytes() const {
     std::size_t b = bytes(p.position) + bytes(p.velocity) + bytes(p.angular_velocity) + bytes(p.force) +
                     bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inertia);
     for (const auto& w : s_.wall) b += bytes(w.particle) + bytes(w.history) + bytes(w.normal_force) + bytes(w.regime);
+    for (const auto& loads : wall_loads_) b += bytes(loads);
     const auto& c = s_.pairs;
     b += bytes(c.first) + bytes(c.second) + bytes(c.history) + bytes(c.forces) + bytes(c.normal_force) +
          bytes(c.regime) + bytes(c.particle_offset) + bytes(c.particle_entry);

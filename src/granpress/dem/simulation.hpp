@@ -71,10 +71,19 @@ public:
 private:
     bool threaded() const;  // split the loops between the OpenMP threads
     // A granule of `radius` against `wall`: the flat punches or the concave die wall (DESIGN 1.1).
-    [[gnu::always_inline]] contact::PairProperties wall_pair(Wall wall, double radius) const;
+    template <class Real>
+    [[gnu::always_inline]] contact::BasicPairProperties<Real> wall_pair(Wall wall, const Real& radius) const {
+        return wall == Wall::die ? wall_pairs_.die(radius, s_.walls.die_radius) : wall_pairs_.flat(radius);
+    }
+    // The history fields the laws of this run read.
+    HistoryFields history_fields() const;
     void evaluate_pairs(long& evaluations);
     template <class Real>
     long evaluate_pair_block(std::size_t first_pair);
+    // The entries [begin, end) of a wall's list: their contacts, and what each adds to its particle.
+    long evaluate_wall_entries(Wall wall, std::size_t begin, std::size_t end);
+    template <class Real>
+    long evaluate_wall_block(Wall wall, std::size_t first_entry);
     void sum_particle_forces(bool kick, long& evaluations, long& unstable);
     void sum_wall_forces();
     // Makes each wall's list again from the current positions and walls, keeping every history.
@@ -89,7 +98,15 @@ private:
 
     Material material_;
     contact::SameMaterialPairs same_material_;  // the pair properties of material_ with material_
+    contact::WallPairs wall_pairs_;             // ... and of material_ with a rigid wall
     SimulationState s_;
+    // What each wall entry adds to its particle in the force pass under way (zero when apart):
+    // written and read by one thread in sum_particle_forces, so not state.
+    struct WallLoad {
+        Vec3 force, torque;
+        double bound_stiffness = 0.0;
+    };
+    std::array<std::vector<WallLoad>, wall_count> wall_loads_;
     // The walls when the wall lists were last made (not state: the lists are made again from any
     // state, and which particles they hold changes no result).
     DieWalls walls_at_lists_;

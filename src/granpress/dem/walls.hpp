@@ -36,25 +36,32 @@ struct DieWalls {
     double height() const { return upper_z - lower_z; }
 };
 
-// Geometry of one sphere against one wall: the overlap δ, the unit normal from the sphere
-// towards the wall and the wall's velocity at the contact.
-struct WallGeometry {
-    double overlap = 0.0;
-    Vec3 normal;
-    Vec3 wall_velocity;
+// Geometry of one sphere against one wall (one per lane for `Real` = Lanes): the overlap δ, the
+// unit normal from the sphere towards the wall and the wall's velocity at the contact.
+template <class Real>
+struct BasicWallGeometry {
+    Real overlap = 0.0;
+    BasicVec3<Real> normal;
+    BasicVec3<Real> wall_velocity;
 };
+using WallGeometry = BasicWallGeometry<double>;
 
-inline WallGeometry wall_geometry(const DieWalls& walls, Wall w, const Vec3& x, double radius) {
+template <class Real>
+[[gnu::always_inline]] inline BasicWallGeometry<Real> wall_geometry(const DieWalls& walls, Wall w,
+                                                                    const BasicVec3<Real>& x, const Real& radius) {
+    using std::sqrt;
+    using V = BasicVec3<Real>;
     switch (w) {
     case Wall::die: {
-        const double r = std::sqrt(x.x * x.x + x.y * x.y);  // not hypot: no overflow here, and 10x cheaper
+        const Real r = sqrt(x.x * x.x + x.y * x.y);  // not hypot: no overflow here, and 10x cheaper
         // On the axis every direction is as good; the overlap there is negative anyway.
-        const Vec3 n = r > 0.0 ? Vec3{x.x / r, x.y / r, 0.0} : Vec3{1.0, 0.0, 0.0};
+        const V n = select(r > 0.0, V{x.x / r, x.y / r, Real(0.0)}, V{Real(1.0), Real(0.0), Real(0.0)});
         return {r + radius - walls.die_radius, n, {}};
     }
-    case Wall::lower_punch: return {walls.lower_z + radius - x.z, {0.0, 0.0, -1.0}, {}};
+    case Wall::lower_punch: return {walls.lower_z + radius - x.z, {Real(0.0), Real(0.0), Real(-1.0)}, {}};
     case Wall::upper_punch:
-        return {x.z + radius - walls.upper_z, {0.0, 0.0, 1.0}, {0.0, 0.0, walls.upper_velocity}};
+        return {x.z + radius - walls.upper_z, {Real(0.0), Real(0.0), Real(1.0)},
+                {Real(0.0), Real(0.0), Real(walls.upper_velocity)}};
     }
     return {};
 }
