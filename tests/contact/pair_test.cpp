@@ -1,6 +1,7 @@
 // Pair properties (DESIGN 1.1) and the per-particle δe rule (DESIGN 1.3).
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 
 #include "granpress/contact/pair.hpp"
@@ -77,4 +78,37 @@ TEST_CASE("SameMaterialPairs gives particle_pair's doubles bit for bit", "[conta
         }
     }
     CHECK(checked == 8000);
+}
+
+// The DEM engine evaluates wall contacts one per lane (dem/simulation.cpp): each lane of WallPairs
+// must hold the doubles of the scalar call, which particle_flat_wall and particle_die_wall make.
+TEST_CASE("WallPairs over lanes gives each lane the scalar call's doubles", "[contact][lanes]") {
+    test::RandomMaterials random;
+    auto check_lanes = [](const BasicPairProperties<Lanes>& lanes, std::size_t l, const PairProperties& one) {
+        CHECK(lane(lanes.effective_radius, l) == one.effective_radius);
+        CHECK(lane(lanes.effective_modulus, l) == one.effective_modulus);
+        CHECK(lane(lanes.effective_shear_modulus, l) == one.effective_shear_modulus);
+        CHECK(lane(lanes.effective_mass, l) == one.effective_mass);
+        CHECK(lane(lanes.yield_pressure, l) == one.yield_pressure);
+        CHECK(lane(lanes.max_plastic_overlap, l) == one.max_plastic_overlap);
+        CHECK(lane(lanes.sliding_friction, l) == one.sliding_friction);
+        CHECK(lane(lanes.rolling_friction, l) == one.rolling_friction);
+        CHECK(lane(lanes.history_gap, l) == one.history_gap);
+    };
+    for (int i = 0; i < 200; ++i) {
+        Material m = random.material();
+        m.history_gap_ratio = random.uniform(0.01, 0.1);
+        m.delta_e_rule = i % 2 ? DeltaERule::per_particle : DeltaERule::effective_radius;
+        const double die_radius = random.uniform(2e-3, 2e-2);
+        const WallPairs walls(m);
+        std::array<double, lane_count> radius{};
+        for (double& r : radius) r = random.radius();
+        const Lanes radii([&](auto l) { return radius[l]; });
+        const auto flat = walls.flat(radii);
+        const auto die = walls.die(radii, die_radius);
+        for (std::size_t l = 0; l < lane_count; ++l) {
+            check_lanes(flat, l, particle_flat_wall(m, radius[l]));
+            check_lanes(die, l, particle_die_wall(m, radius[l], die_radius));
+        }
+    }
 }
