@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -126,15 +127,47 @@ void BM_dem_neighbour_rebuild(benchmark::State& state) {
 }
 BENCHMARK(BM_dem_neighbour_rebuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
+// How long one cache line takes to go from one thread's core to the other's and back, ns: what a
+// line written by one thread and read by the other costs the engine (the pairs and particles at the
+// threads' cut). On this host it changes with where the hypervisor puts the two vCPUs: 350-390 ns
+// (apart) or far less, for minutes at a time, and the parallel efficiency with it. 0 without two CPUs.
+double core_round_trip_ns() {
+    if (omp_get_num_procs() < 2) return 0.0;  // the two threads would spin on one CPU
+    alignas(64) std::atomic<long> flag{0};
+    constexpr long trips = 20000;
+    double seconds = 0.0;
+#pragma omp parallel num_threads(2)
+    {
+        if (omp_get_thread_num() == 1) {
+            for (long k = 0; k < trips; ++k) {
+                while (flag.load(std::memory_order_acquire) != 2 * k + 1) {
+                }
+                flag.store(2 * k + 2, std::memory_order_release);
+            }
+        } else {
+            const auto t0 = std::chrono::steady_clock::now();
+            for (long k = 0; k < trips; ++k) {
+                flag.store(2 * k + 1, std::memory_order_release);
+                while (flag.load(std::memory_order_acquire) != 2 * k + 2) {
+                }
+            }
+            seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+    }
+    return 1e9 * seconds / trips;
+}
+
 // Parallel efficiency, rate(2 threads) / (2 rate(1 thread)), from rounds of 1 thread then 2 threads
 // on the same bed, a fraction of a second each. This host's second core runs at 0.6-1.0 of the
 // first's speed for tens of seconds at a time, so the two 3-second runs above can fall in different
 // spells (their ratio moved between 0.64 and 0.97 from one run to the next); a round's two halves
-// share a spell. Reports the median round and the spread.
+// share a spell. Reports the median round and the spread, and the median core-to-core round trip
+// measured at the start of each round.
 void BM_dem_parallel_efficiency(benchmark::State& state) {
     const long steps = state.range(0);
-    std::vector<double> efficiency;
+    std::vector<double> efficiency, round_trip;
     for (auto _ : state) {
+        round_trip.push_back(core_round_trip_ns());
         double rate[2] = {};
         for (const int threads : {1, 2}) {
             omp_set_num_threads(threads);
@@ -151,6 +184,8 @@ void BM_dem_parallel_efficiency(benchmark::State& state) {
     state.counters["efficiency_median"] = efficiency[efficiency.size() / 2];
     state.counters["efficiency_min"] = efficiency.front();
     state.counters["efficiency_max"] = efficiency.back();
+    std::sort(round_trip.begin(), round_trip.end());
+    state.counters["core_round_trip_ns"] = round_trip[round_trip.size() / 2];  // median
 }
 BENCHMARK(BM_dem_parallel_efficiency)->Arg(200)->Iterations(15)->Unit(benchmark::kMillisecond);
 
