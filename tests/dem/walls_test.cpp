@@ -55,7 +55,9 @@ TEST_CASE("each lane of wall_geometry<Lanes> gives the scalar call's doubles", "
     walls.upper_velocity = -0.01;
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    auto same_bits = [](double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); };
+    auto same_bits = [](double a, double b) {
+        return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+    };
     long on_axis = 0;
     for (int k = 0; k < 2000; ++k) {
         std::array<Vec3, lane_count> x{};

@@ -45,7 +45,8 @@ template <class Real, class HistoryOf>
                            gather<Real>([&](std::size_t l) { return history_of(l).normal.branch.plastic_overlap; })};
     h.tangential = {gather_vec3<Real>([&](std::size_t l) { return history_of(l).tangential.force; }),
                     gather<Real>([&](std::size_t l) { return history_of(l).tangential.stiffness; })};
-    if (fields.rolling) h.rolling.torque = gather_vec3<Real>([&](std::size_t l) { return history_of(l).rolling.torque; });
+    if (fields.rolling)
+        h.rolling.torque = gather_vec3<Real>([&](std::size_t l) { return history_of(l).rolling.torque; });
 }
 
 // Lane l of `lanes` into `h`, field by field: copied whole, the history went through the stack and was
@@ -61,6 +62,23 @@ template <class Real>
     h.tangential.force = lane(lanes.tangential.force, l);
     h.tangential.stiffness = lane(lanes.tangential.stiffness, l);
     h.rolling.torque = fields.rolling ? lane(lanes.rolling.torque, l) : Vec3{};
+}
+
+// Where lane l of a block leaves its contact: the history `h` updated from the lanes' `history` and
+// the regime to record. A lane that is no candidate (apart, no history) leaves `h` as it is, an
+// expired one (DESIGN 1.2: apart by more than g_hist) empties it; both count as separated.
+template <class Real>
+[[gnu::always_inline]] inline contact::Regime settle_lane(ContactHistory& h, const BasicContactHistory<Real>& history,
+                                                          const contact::RegimeOf<Real>& regime,
+                                                          const MaskOf<Real>& candidate, const MaskOf<Real>& expired,
+                                                          std::size_t l, HistoryFields fields) {
+    if (!lane(candidate, l)) return contact::Regime::separated;
+    if (lane(expired, l)) {
+        h = {};
+        return contact::Regime::separated;
+    }
+    store_lane(h, history, l, fields);
+    return contact::regime_in_lane<Real>(regime, l);
 }
 
 // Relative motion of the first body against the second over the last step.

@@ -162,18 +162,7 @@ template <class Real>
     const BasicVec3<Real> torque_i = lever_i * spin + out.rolling_torque, torque_j = lever_j * spin - out.rolling_torque;
     for (std::size_t l = 0; l < width_of<Real>; ++l) {
         const std::size_t q = k + l;
-        if (!lane(candidate, l)) {
-            clear(q);
-            continue;
-        }
-        ContactHistory& h = c.history[q];
-        if (lane(expired, l)) {
-            h = {};
-            clear(q);
-            continue;
-        }
-        store_lane(h, history, l, fields);
-        const contact::Regime regime = contact::regime_in_lane<Real>(out.regime, l);
+        const contact::Regime regime = settle_lane(c.history[q], history, out.regime, candidate, expired, l, fields);
         if (regime == contact::Regime::separated) {
             clear(q);
             continue;
@@ -184,6 +173,22 @@ template <class Real>
     }
     return count(candidate);
 }
+
+// block(real, k) for the blocks of [begin, end): of Lanes while whole blocks of lanes fit, then of one
+// double each (width 1 throughout in the sanitizer build, GRANPRESS_PAIR_LANES=0). Each contact's
+// doubles are the same either way (core/lanes.hpp). Returns the sum of what the blocks return.
+namespace {
+template <class Block>
+[[gnu::always_inline]] inline long in_lanes(std::size_t begin, std::size_t end, Block&& block) {
+    long sum = 0;
+    std::size_t k = begin;
+#if !defined(GRANPRESS_PAIR_LANES) || GRANPRESS_PAIR_LANES
+    for (; k + lane_count <= end; k += lane_count) sum += block(Lanes{}, k);
+#endif
+    for (; k < end; ++k) sum += block(0.0, k);
+    return sum;
+}
+}  // namespace
 
 // Called by every thread of a team (or outside one): each pair is evaluated by one thread and
 // writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
@@ -196,11 +201,8 @@ void Simulation::evaluate_pairs(long& evaluations) {
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const double start = omp_get_wtime();
     const ThreadBalance::Range part = pair_balance_.range(thread, team, s_.pairs.size());
-    std::size_t k = part.begin;
-#if !defined(GRANPRESS_PAIR_LANES) || GRANPRESS_PAIR_LANES
-    for (; k + lane_count <= part.end; k += lane_count) local += evaluate_pair_block<Lanes>(k);
-#endif
-    for (; k < part.end; ++k) local += evaluate_pair_block<double>(k);
+    local += in_lanes(part.begin, part.end,
+                      [&](auto real, std::size_t k) { return evaluate_pair_block<decltype(real)>(k); });
     pair_balance_.record(thread, team, omp_get_wtime() - start);
 #pragma omp atomic
     evaluations += local;
@@ -260,18 +262,8 @@ template <class Real>
     const BasicVec3<Real> force = out.force_on_first(g.normal);  // as wall_contact_force()
     const BasicVec3<Real> torque = lever * cross(g.normal, out.tangential_force) + out.rolling_torque;
     for (std::size_t l = 0; l < width_of<Real>; ++l) {
-        if (!lane(candidate, l)) {
-            clear(l);
-            continue;
-        }
-        ContactHistory& h = wc.history[k + l];
-        if (lane(expired, l)) {
-            h = {};
-            clear(l);
-            continue;
-        }
-        store_lane(h, history, l, fields);
-        const contact::Regime regime = contact::regime_in_lane<Real>(out.regime, l);
+        const contact::Regime regime =
+            settle_lane(wc.history[k + l], history, out.regime, candidate, expired, l, fields);
         if (regime == contact::Regime::separated) {
             clear(l);
             continue;
@@ -295,13 +287,7 @@ long Simulation::evaluate_wall_entries(Wall wall, std::size_t begin, std::size_t
         }
         return 0;
     }
-    long evaluated = 0;
-    std::size_t k = begin;
-#if !defined(GRANPRESS_PAIR_LANES) || GRANPRESS_PAIR_LANES
-    for (; k + lane_count <= end; k += lane_count) evaluated += evaluate_wall_block<Lanes>(wall, k);
-#endif
-    for (; k < end; ++k) evaluated += evaluate_wall_block<double>(wall, k);
-    return evaluated;
+    return in_lanes(begin, end, [&](auto real, std::size_t k) { return evaluate_wall_block<decltype(real)>(wall, k); });
 }
 
 // Called by every thread of a team (or outside one), after all pairs are evaluated: evaluates the
