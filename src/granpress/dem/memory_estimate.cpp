@@ -16,9 +16,10 @@ double estimated_memory_bytes(long particle_count) {
     // pairs and histories stand beside the old ones.
     constexpr double growth = 2.0;
     constexpr double particle_bytes = 6 * sizeof(Vec3) + 4 * sizeof(double);  // fields + rebuild reference + stability
-    // A wall lists only the particles near it; as a bound, every particle listed by every wall.
-    constexpr double wall_bytes =
-        wall_count * (sizeof(std::uint32_t) + sizeof(ContactHistory) + sizeof(double) + sizeof(contact::Regime));
+    // A wall lists only the particles near it; as a bound, every particle listed by every wall, each
+    // entry with what it adds to its particle in a force pass (force, torque, stiffness).
+    constexpr double wall_bytes = wall_count * (sizeof(std::uint32_t) + sizeof(ContactHistory) + sizeof(double) +
+                                                sizeof(contact::Regime) + 2 * sizeof(Vec3) + sizeof(double));
     constexpr double pair_bytes = 2 * sizeof(std::uint32_t) + sizeof(ContactHistory) + 3 * sizeof(Vec3) +
                                   2 * sizeof(double) + sizeof(contact::Regime) + 2 * sizeof(std::uint32_t);
     constexpr double merge_bytes = 2 * sizeof(std::uint32_t) + sizeof(ContactHistory);
