@@ -158,10 +158,10 @@ double core_round_trip_ns() {
 }
 
 // Parallel efficiency, rate(2 threads) / (2 rate(1 thread)), from rounds of 1 thread then 2 threads
-// on the same bed, a fraction of a second each. This host's second core runs at 0.6-1.0 of the
-// first's speed for tens of seconds at a time, so the two 3-second runs above can fall in different
-// spells (their ratio moved between 0.64 and 0.97 from one run to the next); a round's two halves
-// share a spell. Reports the median round and the spread, and the median core-to-core round trip
+// on the same bed, a fraction of a second each. On this host two threads run at 0.64-0.97 of twice
+// one thread's rate, in spells of seconds to minutes (likely where the two vCPUs sit: see
+// core_round_trip_ns), so the two 3-second runs above can fall in different spells; a round's two
+// halves share one. Reports the median round and the spread, and the median core-to-core round trip
 // measured at the start of each round.
 void BM_dem_parallel_efficiency(benchmark::State& state) {
     const long steps = state.range(0);
