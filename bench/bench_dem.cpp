@@ -129,8 +129,8 @@ BENCHMARK(BM_dem_neighbour_rebuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchma
 
 // How long one cache line takes to go from one thread's core to the other's and back, ns: what a
 // line written by one thread and read by the other costs the engine (the pairs and particles at the
-// threads' cut). On this host it changes with where the hypervisor puts the two vCPUs: 350-390 ns
-// (apart) or far less, for minutes at a time, and the parallel efficiency with it. 0 without two CPUs.
+// threads' cut). On this host it changes for seconds to minutes at a time, and the parallel
+// efficiency with it: 90-160 ns with efficiencies of 0.95, 350-456 ns with 0.70. 0 without two CPUs.
 double core_round_trip_ns() {
     if (omp_get_num_procs() < 2) return 0.0;  // the two threads would spin on one CPU
     alignas(64) std::atomic<long> flag{0};
@@ -159,7 +159,7 @@ double core_round_trip_ns() {
 
 // Parallel efficiency, rate(2 threads) / (2 rate(1 thread)), from rounds of 1 thread then 2 threads
 // on the same bed, a fraction of a second each. On this host two threads run at 0.64-0.97 of twice
-// one thread's rate, in spells of seconds to minutes (likely where the two vCPUs sit: see
+// one thread's rate, in spells of seconds to minutes (as the core-to-core round trip changes: see
 // core_round_trip_ns), so the two 3-second runs above can fall in different spells; a round's two
 // halves share one. Reports the median round and the spread, and the median core-to-core round trip
 // measured at the start of each round.
