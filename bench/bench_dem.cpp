@@ -130,15 +130,21 @@ BENCHMARK(BM_dem_neighbour_rebuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchma
 // How long one cache line takes to go from one thread's core to the other's and back, ns: what a
 // line written by one thread and read by the other costs the engine (the pairs and particles at the
 // threads' cut). On this host it changes for seconds to minutes at a time, and the parallel
-// efficiency with it: 90-160 ns with efficiencies of 0.95, 350-456 ns with 0.70. 0 without two CPUs.
+// efficiency with it: 90-160 ns with efficiencies of 0.95, 350-456 ns with 0.70. 0 without two
+// threads on two CPUs.
 double core_round_trip_ns() {
     if (omp_get_num_procs() < 2) return 0.0;  // the two threads would spin on one CPU
     alignas(64) std::atomic<long> flag{0};
     constexpr long trips = 20000;
     double seconds = 0.0;
+    bool pair_of_threads = false;
 #pragma omp parallel num_threads(2)
     {
-        if (omp_get_thread_num() == 1) {
+        // The runtime may give fewer threads (OMP_THREAD_LIMIT, OMP_DYNAMIC): then no partner to wait for.
+#pragma omp single
+        pair_of_threads = omp_get_num_threads() == 2;
+        if (!pair_of_threads) {
+        } else if (omp_get_thread_num() == 1) {
             for (long k = 0; k < trips; ++k) {
                 while (flag.load(std::memory_order_acquire) != 2 * k + 1) {
                 }

@@ -1,6 +1,6 @@
 // The engine's cheap skip test for walls against the geometry it stands in for: clearly_apart may
 // say "apart" only where wall_geometry's overlap is ≤ −gap, and must say it for spheres well inside.
-// The step asks it with gap 0; the wall lists with gap two skins.
+// The wall lists ask it with gap two skins; gap 0 is the sharpest case of its margin.
 #include <catch2/catch.hpp>
 
 #include <array>

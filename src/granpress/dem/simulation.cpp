@@ -174,10 +174,11 @@ template <class Real>
     return count(candidate);
 }
 
+namespace {
 // block(real, k) for the blocks of [begin, end): of Lanes while whole blocks of lanes fit, then of one
 // double each (width 1 throughout in the sanitizer build, GRANPRESS_PAIR_LANES=0). Each contact's
-// doubles are the same either way (core/lanes.hpp). Returns the sum of what the blocks return.
-namespace {
+// doubles are the same either way (core/lanes.hpp), so no result depends on the lane width or on
+// where the threads' parts begin. Returns the sum of what the blocks return.
 template <class Block>
 [[gnu::always_inline]] inline long in_lanes(std::size_t begin, std::size_t end, Block&& block) {
     long sum = 0;
@@ -193,9 +194,7 @@ template <class Block>
 // Called by every thread of a team (or outside one): each pair is evaluated by one thread and
 // writes only its own slots. No barrier at the end. Invariant kept for every pair: a separated
 // regime comes with zero forces, stiffness and energy, so a pair that stays apart writes nothing
-// but its overlap. Lanes of consecutive pairs, then the rest one by one: each pair's doubles are
-// the same either way (core/lanes.hpp), so the result depends on neither the lane width nor the
-// threads' cuts.
+// but its overlap.
 void Simulation::evaluate_pairs(long& evaluations) {
     long local = 0;
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
@@ -275,7 +274,7 @@ template <class Real>
     return count(candidate);
 }
 
-// Lanes, then the rest one by one, as evaluate_pairs. A wall switched off keeps its histories.
+// A wall switched off keeps its histories.
 long Simulation::evaluate_wall_entries(Wall wall, std::size_t begin, std::size_t end) {
     const int wi = static_cast<int>(wall);
     if (!s_.walls.is_on(wall)) {
@@ -310,13 +309,8 @@ void Simulation::sum_particle_forces(bool kick, long& evaluations, long& unstabl
     // Each wall's entries for this thread's particles (the lists are in particle order).
     std::array<std::size_t, wall_count> next{}, end{};
     for (int wi = 0; wi < wall_count; ++wi) {
-        const auto& listed = s_.wall[wi].particle;
-        auto entry_of = [&](std::size_t i) {
-            return static_cast<std::size_t>(
-                std::lower_bound(listed.begin(), listed.end(), static_cast<std::uint32_t>(i)) - listed.begin());
-        };
-        next[wi] = entry_of(part.begin);
-        end[wi] = entry_of(part.end);
+        next[wi] = s_.wall[wi].entry_at_or_after(part.begin);
+        end[wi] = s_.wall[wi].entry_at_or_after(part.end);
         local += evaluate_wall_entries(static_cast<Wall>(wi), next[wi], end[wi]);
     }
     for (long i = static_cast<long>(part.begin); i < static_cast<long>(part.end); ++i) {

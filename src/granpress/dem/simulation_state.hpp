@@ -44,10 +44,15 @@ struct WallContacts {
     std::vector<contact::Regime> regime;
 
     std::size_t size() const { return particle.size(); }
+    // The first entry of a particle ≥ i (size() if none).
+    std::size_t entry_at_or_after(std::size_t i) const {
+        return static_cast<std::size_t>(
+            std::lower_bound(particle.begin(), particle.end(), static_cast<std::uint32_t>(i)) - particle.begin());
+    }
     // The entry of particle i, or size() if it has none (then it is apart from the wall, with no history).
     std::size_t find(std::uint32_t i) const {
-        const auto at = std::lower_bound(particle.begin(), particle.end(), i);
-        return at != particle.end() && *at == i ? static_cast<std::size_t>(at - particle.begin()) : size();
+        const std::size_t at = entry_at_or_after(i);
+        return at < size() && particle[at] == i ? at : size();
     }
 };
 

@@ -69,9 +69,9 @@ template <class Real>
 // True only where wall_geometry(walls, w, x, radius).overlap ≤ −gap for certain (the sphere's surface
 // at least `gap` from the wall), without the die's square root and divisions: there it compares
 // squares with a margin of 1e-9 relative (far above their rounding); for a punch it is wall_geometry's
-// own overlap, which costs nothing. Most spheres of a bed are inside, so the engine skips them with
-// this (with gap = 0 the decisions, and so the results, are bitwise those of wall_geometry).
-inline bool clearly_apart(const DieWalls& walls, Wall w, const Vec3& x, double radius, double gap = 0.0) {
+// own overlap, which costs nothing. Most spheres of a bed are inside: the wall lists leave them out
+// with this (gap two skins), and the force pass then looks only at the listed ones.
+inline bool clearly_apart(const DieWalls& walls, Wall w, const Vec3& x, double radius, double gap) {
     if (w != Wall::die) return wall_geometry(walls, w, x, radius).overlap <= -gap;
     const double inner = walls.die_radius - radius - gap;
     return inner > 0.0 && x.x * x.x + x.y * x.y < (1.0 - 1e-9) * inner * inner;
