@@ -1,54 +1,82 @@
 #include "granpress/dem/contact_store.hpp"
 
+#include <algorithm>
+#include <limits>
+
+#include <omp.h>
+
 namespace granpress::dem {
+namespace {
+constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+}  // namespace
 
 void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
-                           std::size_t particle_count) {
-    // Sorted merge of the old store with the new candidate list, counted first so that the
-    // store holds exactly what it uses (issue 4: heap per particle).
-    std::size_t kept = 0;
-    {
-        std::size_t o = 0;
-        for (const auto& [i, j] : pairs) {
-            for (; o < first.size() && std::pair{first[o], second[o]} < std::pair{i, j}; ++o) kept += !history[o].empty();
-            if (o < first.size() && first[o] == i && second[o] == j) ++o;
-        }
-        for (; o < first.size(); ++o) kept += !history[o].empty();
-    }
+                           std::size_t particle_count, bool threaded) {
+    // A sorted merge of the old store with the new candidate list. The store and the list are both
+    // sorted by first particle, so each thread merges the pairs of one block of first particles, in
+    // two passes: it counts what its block keeps, then writes it at its offset (counted first, so
+    // that the store holds exactly what it uses: issue 4, heap per particle). Each thread then holds
+    // in its cache the pairs of its block, which it evaluates next; the store is the same whatever
+    // the thread count.
     std::vector<std::uint32_t> new_first, new_second;
     std::vector<ContactHistory> new_history;
-    new_first.reserve(pairs.size() + kept);
-    new_second.reserve(pairs.size() + kept);
-    new_history.reserve(pairs.size() + kept);
-    std::size_t o = 0;
-    auto keep_old = [&](std::size_t k) {
-        new_first.push_back(first[k]);
-        new_second.push_back(second[k]);
-        new_history.push_back(history[k]);
-    };
-    for (const auto& [i, j] : pairs) {
-        while (o < first.size() && std::pair{first[o], second[o]} < std::pair{i, j}) {
-            if (!history[o].empty()) keep_old(o);  // alive history outside the skin: keep it
-            ++o;
+    std::vector<std::size_t> output_begin;
+#pragma omp parallel if (threaded)
+    {
+        const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+        output_begin.assign(threads + 1, 0);
+        // Both sorted by (first, second): the block is where its first particles start and end.
+        const auto from = static_cast<std::uint32_t>(particle_count * t / threads);
+        const auto to = static_cast<std::uint32_t>(particle_count * (t + 1) / threads);
+        const auto candidates_begin = std::lower_bound(pairs.begin(), pairs.end(), std::pair{from, 0u});
+        const auto candidates_end = std::lower_bound(pairs.begin(), pairs.end(), std::pair{to, 0u});
+        const auto old_begin = static_cast<std::size_t>(std::lower_bound(first.begin(), first.end(), from) - first.begin());
+        const auto old_end = static_cast<std::size_t>(std::lower_bound(first.begin(), first.end(), to) - first.begin());
+        // Visits the block's store in order: keep(i, j, old) for each candidate (old: its entry in
+        // the old store, or none) and for each old pair outside the list whose history is alive.
+        auto merge = [&](auto&& keep) {
+            std::size_t o = old_begin;
+            for (auto c = candidates_begin; c != candidates_end; ++c) {
+                const auto [i, j] = *c;
+                for (; o < old_end && std::pair{first[o], second[o]} < std::pair{i, j}; ++o)
+                    if (!history[o].empty()) keep(first[o], second[o], o);  // alive outside the skin: kept
+                if (o < old_end && first[o] == i && second[o] == j) keep(i, j, o++);
+                else keep(i, j, none);
+            }
+            for (; o < old_end; ++o)
+                if (!history[o].empty()) keep(first[o], second[o], o);
+        };
+        std::size_t count = 0;
+        merge([&](std::uint32_t, std::uint32_t, std::size_t) { ++count; });
+        output_begin[t + 1] = count;
+#pragma omp barrier
+#pragma omp single
+        {
+            for (std::size_t k = 0; k < threads; ++k) output_begin[k + 1] += output_begin[k];
+            const std::size_t n = output_begin[threads];
+            new_first.resize(n);
+            new_second.resize(n);
+            new_history.resize(n);
+            // The last evaluation's outcome is not read here: only resized, and cleared below.
+            forces.resize(n);
+            normal_force.resize(n);
+            regime.resize(n);
         }
-        new_first.push_back(i);
-        new_second.push_back(j);
-        if (o < first.size() && first[o] == i && second[o] == j) {
-            new_history.push_back(history[o]);
-            ++o;
-        } else {
-            new_history.push_back({});
-        }
+        std::size_t out = output_begin[t];
+        merge([&](std::uint32_t i, std::uint32_t j, std::size_t old) {
+            new_first[out] = i;
+            new_second[out] = j;
+            new_history[out] = old == none ? ContactHistory{} : history[old];
+            forces[out] = {};
+            normal_force[out] = 0.0;
+            regime[out++] = contact::Regime::separated;
+        });
     }
-    for (; o < first.size(); ++o)
-        if (!history[o].empty()) keep_old(o);
     first = std::move(new_first);
     second = std::move(new_second);
     history = std::move(new_history);
-    const std::size_t n = first.size();
-    forces.assign(n, {});
-    normal_force.assign(n, 0.0);
-    regime.assign(n, contact::Regime::separated);
     index_particles(particle_count);
 }
 

@@ -39,8 +39,9 @@ struct PairContacts {
 
     // Replaces the candidate list by `pairs` (sorted, unique) for `particle_count` particles;
     // histories of pairs present before are kept, and so are pairs absent from `pairs` whose
-    // history is still alive.
-    void rebuild(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t particle_count);
+    // history is still alive. `threaded`: by the OpenMP team (the same store).
+    void rebuild(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t particle_count,
+                 bool threaded = false);
     // Makes particle_offset and particle_entry again from first and second.
     void index_particles(std::size_t particle_count);
 };

@@ -33,7 +33,7 @@ Simulation::Simulation(const Material& material, SimulationState state)
 
 void Simulation::rebuild_neighbours() {
     s_.pairs.rebuild(find_neighbour_pairs(s_.particles.position, s_.particles.radius, s_.settings.skin, threaded()),
-                     s_.particles.size());
+                     s_.particles.size(), threaded());
     s_.position_at_rebuild = s_.particles.position;
     ++s_.rebuilds;
     rebuild_wall_lists();
