@@ -8,6 +8,16 @@
 namespace granpress::dem {
 namespace {
 constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+
+// Sized to n without the geometric growth of resize (which could double the capacity: the heap per
+// particle, issue 4); the old elements are not kept.
+template <class T> void make_size(std::vector<T>& v, std::size_t n) {
+    if (v.capacity() < n) {
+        v.clear();
+        v.reserve(n);
+    }
+    v.resize(n);
+}
 }  // namespace
 
 void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
@@ -59,10 +69,10 @@ void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint3
             new_first.resize(n);
             new_second.resize(n);
             new_history.resize(n);
-            // The last evaluation's outcome is not read here: only resized, and cleared below.
-            forces.resize(n);
-            normal_force.resize(n);
-            regime.resize(n);
+            // The last evaluation's outcome is not read here: only sized, and cleared below.
+            make_size(forces, n);
+            make_size(normal_force, n);
+            make_size(regime, n);
         }
         std::size_t out = output_begin[t];
         merge([&](std::uint32_t i, std::uint32_t j, std::size_t old) {
