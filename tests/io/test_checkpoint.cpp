@@ -238,6 +238,10 @@ TEST_CASE("a damaged, truncated, foreign or other-version checkpoint is refused 
         c.run.simulation.pairs.second[0] = 99;  // past the 7 particles
         CHECK_THAT(message(encode_checkpoint(c)), Catch::Contains("section SIMU: pair 0 is not i < j < 7"));
         c = sample_checkpoint();
+        std::swap(c.run.simulation.pairs.first[1], c.run.simulation.pairs.first[2]);  // (1, 2) before (0, 5)
+        std::swap(c.run.simulation.pairs.second[1], c.run.simulation.pairs.second[2]);
+        CHECK_THAT(message(encode_checkpoint(c)), Catch::Contains("pair 2 does not follow pair 1 in increasing (i, j) order"));
+        c = sample_checkpoint();
         c.run.simulation.particles.mass.pop_back();
         CHECK_THAT(message(encode_checkpoint(c)), Catch::Contains("particle masses has 6 entries, expected 7"));
     }

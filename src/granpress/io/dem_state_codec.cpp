@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -182,8 +183,13 @@ void check_consistent(const ByteReader& r, const dem::SimulationState& s) {
     same(c.regime.size(), m, "the pair regimes");
     same(c.particle_offset.size(), n + 1, "the per-particle offsets");
     same(c.particle_entry.size(), 2 * m, "the per-particle contact lists");
-    for (std::size_t k = 0; k < m; ++k)
+    for (std::size_t k = 0; k < m; ++k) {
         if (!(c.first[k] < c.second[k] && c.second[k] < n)) r.fail(fmt::format("pair {} is not i < j < {}", k, n));
+        // The rebuild's merge and its blocks per thread rely on the order; out of it, histories would
+        // pass to the wrong pairs.
+        if (k > 0 && !(std::pair{c.first[k - 1], c.second[k - 1]} < std::pair{c.first[k], c.second[k]}))
+            r.fail(fmt::format("pair {} does not follow pair {} in increasing (i, j) order", k, k - 1));
+    }
     for (std::size_t i = 0; i < n; ++i)
         if (c.particle_offset[i] > c.particle_offset[i + 1] || c.particle_offset[i + 1] > 2 * m)
             r.fail(fmt::format("the per-particle offsets are not increasing at particle {}", i));
