@@ -25,9 +25,9 @@ void PairContacts::rebuild(const std::vector<std::pair<std::uint32_t, std::uint3
     // A sorted merge of the old store with the new candidate list. The store and the list are both
     // sorted by first particle, so each thread merges the pairs of one block of first particles, in
     // two passes: it counts what its block keeps, then writes it at its offset (counted first, so
-    // that the store holds exactly what it uses: issue 4, heap per particle). Each thread then holds
-    // in its cache the pairs of its block, which it evaluates next; the store is the same whatever
-    // the thread count.
+    // that the store holds exactly what it uses: issue 4, heap per particle). A thread so writes about
+    // the pairs it evaluates next, which start in its cache; the store is the same whatever the
+    // thread count.
     std::vector<std::uint32_t> new_first, new_second;
     std::vector<ContactHistory> new_history;
     std::vector<std::size_t> output_begin;
