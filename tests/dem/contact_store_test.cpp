@@ -85,3 +85,20 @@ TEST_CASE("a rebuilt contact store keeps the histories of its definition, on any
         }
     }
 }
+
+TEST_CASE("a rebuilt contact store holds what it uses, not what vector growth would leave", "[dem][contact-store]") {
+    // The heap per particle (issue 4): a store that grows at a rebuild is sized to its pairs exactly.
+    std::mt19937_64 rng(5);
+    PairContacts store;
+    store.rebuild(random_pairs(rng, 500, 600), 500);
+    for (const std::size_t count : {700, 1500, 4000}) {
+        store = rebuilt(store, random_pairs(rng, 500, count), 500, 2);
+        INFO(store.size() << " pairs");
+        CHECK(store.first.capacity() == store.size());
+        CHECK(store.second.capacity() == store.size());
+        CHECK(store.history.capacity() == store.size());
+        CHECK(store.forces.capacity() == store.size());
+        CHECK(store.normal_force.capacity() == store.size());
+        CHECK(store.regime.capacity() == store.size());
+    }
+}
