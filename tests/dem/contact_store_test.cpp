@@ -7,9 +7,8 @@
 #include <map>
 #include <random>
 
-#include <omp.h>
-
 #include "granpress/dem/contact_store.hpp"
+#include "on_threads.hpp"
 
 using namespace granpress;
 using namespace granpress::dem;
@@ -31,12 +30,11 @@ std::vector<Pair> random_pairs(std::mt19937_64& rng, std::uint32_t particles, st
 }
 
 PairContacts rebuilt(const PairContacts& old, const std::vector<Pair>& pairs, std::uint32_t particles, int threads) {
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    PairContacts store = old;
-    store.rebuild(pairs, particles, threads > 1);
-    omp_set_num_threads(saved);
-    return store;
+    return test::on_threads(threads, [&] {
+        PairContacts store = old;
+        store.rebuild(pairs, particles, threads > 1);
+        return store;
+    });
 }
 
 }  // namespace

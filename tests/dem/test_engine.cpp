@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include <omp.h>
 
 #include "granpress/core/error.hpp"
 #include "granpress/dem/die_compaction.hpp"
@@ -13,6 +12,7 @@
 #include "granpress/dem/simulation.hpp"
 #include "granpress/dem/time_step.hpp"
 #include "colliding_cloud.hpp"
+#include "on_threads.hpp"
 #include "same_particles.hpp"
 #include "test_material.hpp"
 
@@ -80,22 +80,6 @@ bool same_bits(const std::vector<CurveRow>& a, const std::vector<CurveRow>& b) {
     return true;
 }
 
-// `run()` on `threads` OpenMP threads (the count restored after), checking that a team really has
-// that many, so that the threaded paths are the ones compared.
-template <class Run> auto on_threads(int threads, Run&& run) {
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(threads);
-    int team = 0;
-#pragma omp parallel
-    {
-#pragma omp single
-        team = omp_get_num_threads();
-    }
-    CHECK(team == threads);
-    auto result = run();
-    omp_set_num_threads(saved);
-    return result;
-}
 
 }  // namespace
 
@@ -258,7 +242,7 @@ TEST_CASE("one and two threads give the same bed, bit for bit", "[dem][engine][t
     auto run = [&](int threads) {
         test::CollidingCloud c = test::colliding_cloud(5, 300, 0.3, 0.05);
         c.settings.parallel_threshold = 0;
-        return on_threads(threads, [&] {
+        return test::on_threads(threads, [&] {
             Simulation sim(m, c.settings, c.walls, c.particles);
             for (int s = 0; s < 3000; ++s) sim.step();
             CHECK(sim.rebuild_count() > 1);  // the threaded neighbour search ran too
@@ -278,7 +262,7 @@ TEST_CASE("a die run on threads: 2 threads twice give the same bits, and 1 threa
     DieRunInput in = small_run();
     in.protocol.target_pressure = 5e6;  // short: barriers on a loaded 2-core machine are slow
     in.settings.parallel_threshold = 0;
-    auto run_on = [&](int threads) { return on_threads(threads, [&] { return run_curve(in); }); };
+    auto run_on = [&](int threads) { return test::on_threads(threads, [&] { return run_curve(in); }); };
     const auto two = run_on(2), again = run_on(2), one = run_on(1);
     REQUIRE(two.size() > 20);
     CHECK(same_bits(two, again));

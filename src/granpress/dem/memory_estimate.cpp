@@ -23,11 +23,9 @@ double estimated_memory_bytes(long particle_count) {
     constexpr double pair_bytes = 2 * sizeof(std::uint32_t) + sizeof(ContactHistory) + 3 * sizeof(Vec3) +
                                   2 * sizeof(double) + sizeof(contact::Regime) + 2 * sizeof(std::uint32_t);
     constexpr double merge_bytes = 2 * sizeof(std::uint32_t) + sizeof(ContactHistory);
-    // The neighbour search's temporaries (pair list, cell of each granule, the members' five fields
-    // and index) and the copies a run keeps (the filled bed and the reference positions of the
-    // contacts' output).
-    constexpr double rebuild_bytes =
-        pairs_per_particle * 2 * sizeof(std::uint32_t) + sizeof(long) + 5 * sizeof(double) + sizeof(std::uint32_t);
+    // The neighbour search's temporaries (pair list, cell of each granule, the members' five fields)
+    // and the copies a run keeps (the filled bed and the reference positions of the contacts' output).
+    constexpr double rebuild_bytes = pairs_per_particle * 2 * sizeof(std::uint32_t) + sizeof(long) + 5 * sizeof(double);
     constexpr double copies_bytes = 2 * sizeof(Vec3) + 2 * sizeof(double);
     const double per_particle = growth * particle_bytes + wall_bytes + copies_bytes +
                                 pairs_per_particle * (pair_bytes + merge_bytes) + sizeof(std::uint32_t) +

@@ -52,8 +52,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
     // last row's last pack stays inside them; lanes past a row's end are masked off.
     const std::size_t padded = n + lane_count;
     std::vector<double> member_x(padded, 0.0), member_y(padded, 0.0), member_z(padded, 0.0), member_radius(padded, 0.0);
-    std::vector<double> member_order(padded, 0.0);  // the sphere's index, exact in a double, to compare in lanes
-    std::vector<std::uint32_t> member_index(padded, 0);
+    std::vector<double> member_index(padded, 0.0);  // exact in a double, so that lanes compare it
     {
         std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
         for (std::size_t i = 0; i < n; ++i) {
@@ -62,8 +61,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
             member_y[m] = position[i].y;
             member_z[m] = position[i].z;
             member_radius[m] = radius[i];
-            member_order[m] = static_cast<double>(i);
-            member_index[m] = static_cast<std::uint32_t>(i);
+            member_index[m] = static_cast<double>(i);
         }
     }
     const Lanes lane_number([](auto l) { return static_cast<double>(l); });
@@ -107,10 +105,10 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
                         const BasicVec3<Lanes> other{load(member_x, m), load(member_y, m), load(member_z, m)};
                         const Lanes cut = radius[i] + load(member_radius, m) + skin;
                         const LaneMask partner = lane_number < static_cast<double>(last - m) &&
-                                                 load(member_order, m) > self && norm2(other - centre) < cut * cut;
+                                                 load(member_index, m) > self && norm2(other - centre) < cut * cut;
                         if (!any(partner)) continue;
                         for (std::size_t l = 0; l < lane_count; ++l) {
-                            partners[found] = member_index[m + l];
+                            partners[found] = static_cast<std::uint32_t>(member_index[m + l]);
                             found += lane(partner, l);
                         }
                     }
