@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -43,20 +44,53 @@ double largest_tangential_force(const Simulation& sim) {
 TEST_CASE("the spatial order numbers particles by slabs, rows and cells", "[dem][renumbering]") {
     const Simulation sim = colliding_bed();
     const double cell = 150e-6;
-    const auto order = spatial_order(sim.particles(), cell);
-    std::vector<std::uint32_t> sorted = order;
-    std::sort(sorted.begin(), sorted.end());
-    std::vector<std::uint32_t> all(order.size());
-    std::iota(all.begin(), all.end(), 0u);
-    REQUIRE(sorted == all);  // a permutation
     const auto& x = sim.particles().position;
-    for (std::size_t k = 1; k < order.size(); ++k) {
-        const Vec3 &a = x[order[k - 1]], &b = x[order[k]];
+    // Slabs along the axis, rows along y (x for slabs along y), then the last axis.
+    const std::array<std::array<int, 3>, 3> keys{{{0, 1, 2}, {1, 0, 2}, {2, 1, 0}}};
+    for (int axis = 0; axis < 3; ++axis) {
+        INFO("slabs along axis " << axis);
+        const auto order = spatial_order(sim.particles(), cell, axis);
+        std::vector<std::uint32_t> sorted = order;
+        std::sort(sorted.begin(), sorted.end());
+        std::vector<std::uint32_t> all(order.size());
+        std::iota(all.begin(), all.end(), 0u);
+        REQUIRE(sorted == all);  // a permutation
         const auto key = [&](const Vec3& v) {
-            return std::array<double, 3>{std::floor(v.z / cell), std::floor(v.y / cell), std::floor(v.x / cell)};
+            const std::array<double, 3> c{v.x, v.y, v.z};
+            const auto& k = keys[static_cast<std::size_t>(axis)];
+            return std::array<double, 3>{std::floor(c[k[0]] / cell), std::floor(c[k[1]] / cell), std::floor(c[k[2]] / cell)};
         };
-        CHECK(key(a) <= key(b));
+        for (std::size_t k = 1; k < order.size(); ++k) CHECK(key(x[order[k - 1]]) <= key(x[order[k]]));
     }
+    CHECK_THROWS_AS(spatial_order(sim.particles(), cell, 3), std::invalid_argument);
+}
+
+namespace {
+// Spheres of radius 0.5 on a unit lattice of nx × ny × nz sites, shuffled.
+Particles lattice(int nx, int ny, int nz) {
+    std::vector<Vec3> sites;
+    for (int i = 0; i < nx; ++i)
+        for (int j = 0; j < ny; ++j)
+            for (int k = 0; k < nz; ++k) sites.push_back({i + 0.1, j + 0.2, k + 0.3});
+    std::mt19937_64 rng(5);
+    std::shuffle(sites.begin(), sites.end(), rng);
+    Particles p;
+    for (const Vec3& at : sites) p.add(at, 0.5, 1.0);
+    return p;
+}
+}  // namespace
+
+TEST_CASE("the slabs run across the bed's smallest section", "[dem][renumbering]") {
+    // A sphere straddles the median plane if its centre is within one radius of it: one lattice
+    // layer, so the count is the plane's section in sites.
+    CHECK(slab_axis(lattice(20, 10, 4)) == 0);  // a low wide bed: section 10 × 4 across x
+    CHECK(slab_axis(lattice(10, 20, 4)) == 1);
+    CHECK(slab_axis(lattice(4, 5, 30)) == 2);   // a tall column
+    CHECK(slab_axis(lattice(6, 6, 6)) == 2);    // a tie keeps z
+    CHECK(slab_axis(Particles{}) == 2);
+    Particles lost = lattice(20, 10, 4);
+    lost.position[7].y = std::numeric_limits<double>::quiet_NaN();
+    CHECK(slab_axis(lost) == 2);  // no plane for a position that is not finite: as spatial_order, left alone
 }
 
 TEST_CASE("a renumbered bed steps like the original, particle for particle", "[dem][renumbering]") {
@@ -70,7 +104,7 @@ TEST_CASE("a renumbered bed steps like the original, particle for particle", "[d
     std::iota(shuffled.begin(), shuffled.end(), 0u);
     std::mt19937_64 rng(3);
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
-    for (const auto& order : {reverse, shuffled, spatial_order(original.particles(), 200e-6)}) {
+    for (const auto& order : {reverse, shuffled, spatial_order(original.particles(), 200e-6, 2), spatial_order(original.particles(), 200e-6, 0)}) {
         Simulation a = original;
         Simulation b(original.material(), renumbered(original.state(), order));
         REQUIRE(b.pairs().size() == a.pairs().size());

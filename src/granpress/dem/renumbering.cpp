@@ -7,17 +7,53 @@
 #include <stdexcept>
 
 namespace granpress::dem {
+namespace {
 
-std::vector<std::uint32_t> spatial_order(const Particles& particles, double cell) {
+double component(const Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
+
+// A position that is not finite has no cell and no side of a plane (and would break the sorts' ordering).
+bool all_finite(const std::vector<Vec3>& x) {
+    return std::all_of(x.begin(), x.end(), [](const Vec3& at) {
+        return std::isfinite(at.x) && std::isfinite(at.y) && std::isfinite(at.z);
+    });
+}
+
+}  // namespace
+
+int slab_axis(const Particles& particles) {
+    const auto& x = particles.position;
+    const auto& radius = particles.radius;
+    if (x.empty() || !all_finite(x)) return 2;
+    std::vector<double> along(x.size());
+    long fewest = -1;
+    int best = 2;
+    for (const int axis : {2, 0, 1}) {
+        for (std::size_t i = 0; i < x.size(); ++i) along[i] = component(x[i], axis);
+        auto middle = along.begin() + static_cast<std::ptrdiff_t>(along.size() / 2);
+        std::nth_element(along.begin(), middle, along.end());
+        const double median = *middle;
+        long straddling = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) straddling += std::abs(component(x[i], axis) - median) < radius[i];
+        if (fewest < 0 || straddling < fewest) {
+            fewest = straddling;
+            best = axis;
+        }
+    }
+    return best;
+}
+
+std::vector<std::uint32_t> spatial_order(const Particles& particles, double cell, int axis) {
+    if (axis < 0 || axis > 2) throw std::invalid_argument("spatial_order: the slab axis is 0, 1 or 2");
+    const int row = axis == 1 ? 0 : 1, last = 3 - axis - row;
     const auto& x = particles.position;
     std::vector<std::uint32_t> order(x.size());
     std::iota(order.begin(), order.end(), 0u);
-    // A position that is not finite has no cell (and would break the sort's ordering): left as it is.
-    for (const Vec3& at : x)
-        if (!std::isfinite(at.x) || !std::isfinite(at.y) || !std::isfinite(at.z)) return order;
+    if (!all_finite(x)) return order;  // left as it is
     std::vector<std::array<double, 3>> key;
     key.reserve(x.size());
-    for (const Vec3& at : x) key.push_back({std::floor(at.z / cell), std::floor(at.y / cell), std::floor(at.x / cell)});
+    for (const Vec3& at : x)
+        key.push_back({std::floor(component(at, axis) / cell), std::floor(component(at, row) / cell),
+                       std::floor(component(at, last) / cell)});
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
     return order;
 }
@@ -121,7 +157,7 @@ SimulationState renumbered_by_slabs(const SimulationState& state) {
     const auto& radius = state.particles.radius;
     if (radius.empty()) return state;
     const double smallest_diameter = 2.0 * *std::min_element(radius.begin(), radius.end());
-    return renumbered(state, spatial_order(state.particles, smallest_diameter));
+    return renumbered(state, spatial_order(state.particles, smallest_diameter, slab_axis(state.particles)));
 }
 
 }  // namespace granpress::dem
