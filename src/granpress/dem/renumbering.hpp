@@ -38,9 +38,8 @@ SimulationState renumbered(const SimulationState& state, const std::vector<std::
 // The state renumbered in the spatial order of cells one smallest diameter wide, in slabs along its
 // slab_axis (the reference bed, smallest diameter 200 um, on two threads: 409 us per step with these
 // cells, 414 with 400 um cells, 465 with 1 mm ones, slabs along z; measured on copies of the bed
-// without their histories). A copy: the two
-// states stand side by side for a moment, which a loose bed just settled affords within the memory
-// estimate made for the dense one (dem/memory_estimate.hpp).
+// without their histories). A copy: the two states stand side by side for a moment, which a loose
+// bed just settled affords within the memory estimate made for the dense one (dem/memory_estimate.hpp).
 SimulationState renumbered_by_slabs(const SimulationState& state);
 
 }  // namespace granpress::dem
