@@ -116,8 +116,9 @@ void BM_dem_reference_bed(benchmark::State& state) {
 }
 BENCHMARK(BM_dem_reference_bed)->Arg(1)->Arg(2)->UseRealTime()->MinTime(3.0)->Unit(benchmark::kMicrosecond);
 
-// One neighbour rebuild of the reference bed (the search, then the merge into the contact store),
-// which the step does every `steps_per_rebuild` steps; 1 and 2 threads (the merge is serial).
+// One neighbour rebuild of the reference bed (the search, then the merge into the contact store,
+// both split between the threads, and the wall lists, serial), which the step does every
+// `steps_per_rebuild` steps; 1 and 2 threads.
 void BM_dem_neighbour_rebuild(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(0));
     omp_set_num_threads(threads);
@@ -130,7 +131,8 @@ BENCHMARK(BM_dem_neighbour_rebuild)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchma
 // How long one cache line takes to go from one thread's core to the other's and back, ns: what a
 // line written by one thread and read by the other costs the engine (the pairs and particles at the
 // threads' cut). On this host it changes for seconds to minutes at a time, and the parallel
-// efficiency with it: 90-160 ns with efficiencies of 0.95, 350-456 ns with 0.70. 0 without two
+// efficiency with it: 90-160 ns with efficiencies of 0.95, 350-456 ns with 0.70 (0.80-0.84 since the
+// slabs run across the bed's smallest section, 7cd832f: fewer pairs across the cut). 0 without two
 // threads on two CPUs.
 double core_round_trip_ns() {
     if (omp_get_num_procs() < 2) return 0.0;  // the two threads would spin on one CPU
