@@ -79,7 +79,11 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
 #pragma omp single
         blocks.resize(threads);
-        auto& block = blocks[t];
+        // Filled here and moved into `blocks` at the end: the vectors' own fields sit side by side in
+        // `blocks`, and every emplace_back into them there made the threads' cores pass that cache line
+        // to and fro (reference bed on two threads: 500 and 497 us per thread's half against 763 for
+        // one thread's whole; 382 and 355 us with the block kept here).
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> block;
         std::vector<std::uint32_t> partners;
         for (std::size_t i = n * t / threads; i < n * (t + 1) / threads; ++i) {
             // Every partner j is closer than R_i + R_j + skin ≤ reach along each axis; the margin
@@ -117,6 +121,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> find_neighbour_pairs(const 
             std::sort(partners.begin(), end);
             for (auto j = partners.begin(); j != end; ++j) block.emplace_back(static_cast<std::uint32_t>(i), *j);
         }
+        blocks[t] = std::move(block);
     }
     std::size_t total = 0;
     for (const auto& b : blocks) total += b.size();
