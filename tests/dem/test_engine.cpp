@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-
 #include "granpress/core/error.hpp"
 #include "granpress/dem/die_compaction.hpp"
 #include "granpress/dem/filling.hpp"
@@ -79,7 +78,6 @@ bool same_bits(const std::vector<CurveRow>& a, const std::vector<CurveRow>& b) {
     }
     return true;
 }
-
 
 }  // namespace
 
