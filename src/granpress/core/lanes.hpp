@@ -6,11 +6,13 @@
 // every lane; the build contracts no multiply–add), so each lane gives the scalar call's doubles.
 // Branches become masks: a side is computed only if some lane takes it (`any`), then `select`ed.
 #include <cstddef>
-// GCC 12 warns of a maybe-uninitialised value inside its own AVX-512 intrinsics when simd code is
-// inlined (GCC bug 105593, fixed in GCC 13): a false positive in a system header, silenced there only.
+// GCC 12 warns of a (maybe) uninitialised value inside its own AVX-512 intrinsics when simd code is
+// inlined (GCC bug 105593, fixed in GCC 13; _mm512_undefined_pd in _mm512_sqrt_pd): a false positive in
+// a system header, silenced there only.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -21,6 +23,9 @@
 #endif
 #include <type_traits>
 #include <utility>
+#include <vector>
+
+#include <boost/align/aligned_allocator.hpp>
 
 namespace granpress {
 
@@ -76,6 +81,22 @@ template <class Real, class ValueOf>
 [[gnu::always_inline]] inline Real gather(ValueOf&& value_of) {
     if constexpr (std::is_same_v<Real, double>) return value_of(std::size_t{0});
     else return Real([&](auto l) { return value_of(static_cast<std::size_t>(l)); });
+}
+
+// a += v where m holds (in each lane where it holds).
+[[gnu::always_inline]] inline void add_where(bool m, double& a, double v) {
+    if (m) a += v;
+}
+[[gnu::always_inline]] inline void add_where(const LaneMask& m, Lanes& a, const Lanes& v) { where(m, a) += v; }
+
+// Doubles laid out for lanes (structure of arrays): aligned to a pack, loaded and stored one pack
+// at a time from element `first` (a multiple of lane_count).
+using LaneArray = std::vector<double, boost::alignment::aligned_allocator<double, alignof(Lanes)>>;
+[[gnu::always_inline]] inline Lanes load_lanes(const LaneArray& a, std::size_t first) {
+    return Lanes(a.data() + first, stdx::vector_aligned);
+}
+[[gnu::always_inline]] inline void store_lanes(LaneArray& a, std::size_t first, const Lanes& v) {
+    v.copy_to(a.data() + first, stdx::vector_aligned);
 }
 
 }  // namespace granpress

@@ -8,6 +8,7 @@
 // Sliding cohorts hold T = ±μ Fn algebraically (their state is not integrated). Modes change only
 // at events and closed-form breakpoints (driver), never inside the right-hand side.
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "granpress/contact/normal.hpp"
@@ -108,20 +109,33 @@ private:
     std::vector<OrientationPoint> ahead_;
 };
 
-// Inline: settle() asks it of every sliding cohort at every node (8 % of the main job's curve out of line).
 // > 0 when sticking is admissible for a cohort sliding in direction `sign` (DESIGN 1.6: stick needs
 // tan θ ≤ μ kn/kt on loading). Derived per unit forward step: the stick rate of T is −kt du, the
 // limit's rate σ μ kn dδ; sticking keeps T inside the cone iff μ kn dδ + σ kt du > 0. Divided by
 // kt (T form) or written for ξ = T/kt (unloading, limit μ (E*/4G*)(δ − δp)), so it stays finite
-// at onset where kn = kt = 0.
+// at onset where kn = kt = 0. `Real`: double, or Lanes for one cohort per lane.
+template <class Real>
+[[gnu::always_inline]] inline Real restick_margin(const Real& friction, const Real& limit_per_stiffness,
+                                                  const Real& elastic_stiffness_ratio, bool unloading,
+                                                  double direction, const BasicCohortPoint<Real>& p,
+                                                  const Real& sign) {
+    const Real overlap_forward = p.overlap_rate * direction, slip_forward = p.slip_rate * direction;
+    Real ratio = limit_per_stiffness;
+    if (!unloading) {
+        if constexpr (std::is_same_v<Real, double>)
+            ratio = p.tangential_stiffness > 0.0 ? p.normal.stiffness / p.tangential_stiffness : elastic_stiffness_ratio;
+        else
+            ratio = select(p.tangential_stiffness > 0.0, p.normal.stiffness / p.tangential_stiffness,
+                           elastic_stiffness_ratio);
+    }
+    return friction * ratio * overlap_forward + sign * slip_forward;
+}
+
+// Inline: settle() asks it of every sliding cohort at every node (8 % of the main job's curve out of line).
 inline double CompactionProblem::restick_margin(std::size_t k, const CohortPoint& p, double sign) const {
     const PairType& pair = model_.pairs[static_cast<std::size_t>(model_.cohorts[k].pair)];
-    const double mu = pair.law.tangential.friction;
-    const double overlap_forward = p.overlap_rate * direction_, slip_forward = p.slip_rate * direction_;
-    double ratio;
-    if (unloading_form(phase_)) ratio = pair.limit_per_stiffness;
-    else ratio = p.tangential_stiffness > 0.0 ? p.normal.stiffness / p.tangential_stiffness : pair.elastic_stiffness_ratio;
-    return mu * ratio * overlap_forward + sign * slip_forward;
+    return medium::restick_margin(pair.law.tangential.friction, pair.limit_per_stiffness, pair.elastic_stiffness_ratio,
+                                  unloading_form(phase_), direction_, p, sign);
 }
 
 }  // namespace granpress::medium

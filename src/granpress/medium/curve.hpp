@@ -100,7 +100,9 @@ inline constexpr double max_modelled_density = 1.5;
 Curve algebraic_curve(const MediumModel& model, const CurveRequest& request);
 
 // The frictionless bed at stretch λ after the stretch had fallen to min_stretch (≤ λ).
-struct BedStress;
+template <class Real>
+struct BasicBedStress;
+using BedStress = BasicBedStress<double>;
 
 // The output point of a bed state: stress and regime shares from the medium, punch pressures
 // from the die column. Every solver builds its points here.

@@ -9,39 +9,49 @@
 namespace granpress::medium {
 
 // s(λ, c): ratio of current to initial centre distance of a pair under uniaxial stretch λ.
-inline double stretch_factor(double stretch, double orientation_cosine) {
-    const double c2 = orientation_cosine * orientation_cosine;
-    return std::sqrt(1.0 - (1.0 - stretch * stretch) * c2);
+// `Real`: double for one pair, Lanes for one pair per lane (core/lanes.hpp), here and below: each
+// lane computes the scalar function's operations in its order, so the same doubles.
+template <class Real>
+inline Real stretch_factor(const Real& stretch, const Real& orientation_cosine) {
+    using std::sqrt;
+    const Real c2 = orientation_cosine * orientation_cosine;
+    return sqrt(1.0 - (1.0 - stretch * stretch) * c2);
 }
 
 // ds/dλ = λc²/s: how fast the pair closes as the punch moves.
-inline double stretch_factor_rate(double stretch, double orientation_cosine, double s) {
+template <class Real>
+inline Real stretch_factor_rate(const Real& stretch, const Real& orientation_cosine, const Real& s) {
     return stretch * orientation_cosine * orientation_cosine / s;
 }
 
 // Current orientation: cos θ = λc/s, sin θ = √(1 − c²)/s (since s² − λ²c² = 1 − c²).
-inline double current_cosine(double stretch, double orientation_cosine, double s) {
+template <class Real>
+inline Real current_cosine(const Real& stretch, const Real& orientation_cosine, const Real& s) {
     return stretch * orientation_cosine / s;
 }
 // b = sin θ0 = √(1 − c²): a constant of the cohort, which the cohort-wise path keeps.
 inline double orientation_sine(double orientation_cosine) {
     return std::sqrt(std::max(0.0, 1.0 - orientation_cosine * orientation_cosine));
 }
-inline double current_sine(double orientation_sine, double s) { return orientation_sine / s; }
+template <class Real>
+inline Real current_sine(const Real& orientation_sine, const Real& s) { return orientation_sine / s; }
 
 // 1 − s(λ, c) = (1 − λ²)c²/(1 + s): the part of a pair's initial distance that the die has closed.
-inline double closed_fraction(double stretch, double orientation_cosine, double s) {
+template <class Real>
+inline Real closed_fraction(const Real& stretch, const Real& orientation_cosine, const Real& s) {
     return (1.0 - stretch) * (1.0 + stretch) * (orientation_cosine * orientation_cosine) / (1.0 + s);
 }
 // Overlap of a pair whose radii sum to `contact_distance` (2R monodisperse), δ = (Ra + Rb) − r s,
 // written without cancellation through 1 − s = (1 − λ²)c²/(1 + s): a near-lateral pair (c ≈ 1e-3)
 // overlaps by ~1e-7 of its size, where the plain difference keeps half the digits. `s` = s(λ, c).
-inline double affine_overlap(double contact_distance, double initial_distance, double stretch,
-                             double orientation_cosine, double s) {
+template <class Real>
+inline Real affine_overlap(const Real& contact_distance, const Real& initial_distance, const Real& stretch,
+                           const Real& orientation_cosine, const Real& s) {
     return initial_distance * closed_fraction(stretch, orientation_cosine, s) - (initial_distance - contact_distance);
 }
-inline double affine_overlap(double contact_distance, double initial_distance, double stretch,
-                             double orientation_cosine) {
+template <class Real>
+inline Real affine_overlap(const Real& contact_distance, const Real& initial_distance, const Real& stretch,
+                           const Real& orientation_cosine) {
     return affine_overlap(contact_distance, initial_distance, stretch, orientation_cosine,
                           stretch_factor(stretch, orientation_cosine));
 }
