@@ -11,6 +11,7 @@
 #include "granpress/medium/bed_state.hpp"
 #include "granpress/medium/bracketed_root.hpp"
 #include "granpress/medium/curve.hpp"
+#include "granpress/medium/phase_grid.hpp"
 
 namespace granpress::medium {
 
@@ -116,23 +117,27 @@ struct Evaluator {
     }
 };
 
-// Uniform output in λ from `from` to `to`, both included; the work by the trapezoid rule on it.
-void sample(const Evaluator& e, Curve& curve, Phase phase, double from, double to, double min_stretch, int points) {
-    const int n = std::max(points, 2);
-    for (int i = 0; i < n; ++i) {
-        if (i == 0 && !curve.points.empty()) continue;  // the phase start is the last point already
-        const double stretch = i == n - 1 ? to : from + (to - from) * i / (n - 1);
-        CurvePoint p = e.point(phase, stretch, std::min(min_stretch, stretch));
-        if (!curve.points.empty()) {
-            const CurvePoint& q = curve.points.back();
-            p.punch_work = q.punch_work - 0.5 * (p.upper_punch_pressure + q.upper_punch_pressure) * (p.stretch - q.stretch);
-        }
-        curve.points.push_back(p);
+// Output from `from` to `to` on the scan grid every solver uses (phase_grid.hpp: spaced for the
+// phase-end guess `grid_end`, ending at `to`), so that the solvers' curves compare point by point;
+// the work by the trapezoid rule on the grid's nodes.
+void sample(const Evaluator& e, Curve& curve, Phase phase, double from, double to, double grid_end, double min_stretch,
+            int points) {
+    auto at = [&](double stretch) { return e.point(phase, stretch, std::min(min_stretch, stretch)); };
+    if (curve.points.empty()) curve.points.push_back(at(from));  // else the phase start is the last point already
+    CurvePoint previous = curve.points.back();
+    const std::vector<double> nodes = scan_nodes(from, to, grid_end, points, to < from ? -1.0 : 1.0);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        CurvePoint p = at(nodes[i]);
+        p.punch_work = previous.punch_work -
+                       0.5 * (p.upper_punch_pressure + previous.upper_punch_pressure) * (p.stretch - previous.stretch);
+        if (output_node(i, nodes.size(), points)) curve.points.push_back(p);
+        previous = p;
     }
 }
 
 // loading_end_stretch with the bed of `e` (its histories: those of a reloading bed too).
-double loading_end(const Evaluator& e, const CurveRequest& request, double start_stretch, double min_stretch) {
+double loading_end(const Evaluator& e, const CurveRequest& request, double start_stretch, double min_stretch,
+                   int bits) {
     const MediumModel& model = e.model;
     const double floor = model.settings.initial_density / max_modelled_density;
     if (request.target_density) {
@@ -151,23 +156,24 @@ double loading_end(const Evaluator& e, const CurveRequest& request, double start
         throw InputError(fmt::format("target pressure {:.4g} MPa cannot be reached: the model gives {:.4g} MPa at "
                                      "D = {:g}, the highest density it represents",
                                      target * 1e-6, (f_floor + target) * 1e-6, max_modelled_density));
-    return bracketed_root(f, floor, start_stretch, f_floor, f(start_stretch));
+    return bracketed_root(f, floor, start_stretch, f_floor, f(start_stretch), bits);
 }
 
 }  // namespace
 
 double loading_end_stretch(const MediumModel& model, const CurveRequest& request, const DieColumn& die,
-                           double start_stretch, double min_stretch) {
-    return loading_end(Evaluator(model, die), request, start_stretch, min_stretch);
+                           double start_stretch, double min_stretch, int bits) {
+    return loading_end(Evaluator(model, die), request, start_stretch, min_stretch, bits);
 }
 
-double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold) {
+double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold,
+                             int bits) {
     const Evaluator e(model, die);
     auto g = [&](double l) { return e.upper(l, peak_stretch, false) - threshold; };
     const double at_peak = g(peak_stretch), at_start = g(1.0);
     if (at_peak <= 0.0) return peak_stretch;
     if (at_start > 0.0) return 1.0;
-    return bracketed_root(g, peak_stretch, 1.0, at_peak, at_start);
+    return bracketed_root(g, peak_stretch, 1.0, at_peak, at_start, bits);
 }
 
 Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
@@ -178,8 +184,10 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
     Curve curve;
     curve.stats.name = "algebraic";
     const Evaluator e(model, request.die);
+    // Each phase ends at its exact root, on the grid of the guess the other solvers take (curve_driver).
     const double peak = loading_end_stretch(model, request, request.die, 1.0, 1.0);
-    sample(e, curve, Phase::load, 1.0, peak, 1.0, request.points);
+    const double peak_guess = loading_end_stretch(model, request, request.die, 1.0, 1.0, grid_guess_bits);
+    sample(e, curve, Phase::load, 1.0, peak, peak_guess, 1.0, request.points);
     curve.peak_stretch = peak;
     curve.peak_pressure = curve.points.back().upper_punch_pressure;
     curve.unload_end_stretch = peak;
@@ -187,13 +195,14 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
     // Unloading ends at 1e-4 of the peak (DESIGN 1.6); near λ = 1 every contact has opened.
     const double threshold = unloading_end_fraction * curve.peak_pressure;
     const double end = unloading_end_stretch(model, request.die, peak, threshold);
-    sample(e, curve, Phase::unload, peak, end, peak, request.points);
+    const double end_guess = unloading_end_stretch(model, request.die, peak, threshold, grid_guess_bits);
+    sample(e, curve, Phase::unload, peak, end, end_guess, peak, request.points);
     curve.unload_end_stretch = end;
     if (!request.reload) return curve;
     Evaluator reloading(model, request.die);
     reloading.reload_from = end;
-    const double reload_end = loading_end(reloading, request, end, peak);
-    sample(reloading, curve, Phase::reload, end, reload_end, peak, request.points);
+    const double reload_end = loading_end(reloading, request, end, peak, 52);
+    sample(reloading, curve, Phase::reload, end, reload_end, peak, peak, request.points);
     return curve;
 }
 

@@ -11,14 +11,15 @@
 
 namespace granpress::medium {
 
-// Root of a continuous function on a bracket [a, b] with f(a)·f(b) ≤ 0, to ~2e-15 relative: Alefeld,
+// Root of a continuous function on a bracket [a, b] with f(a)·f(b) ≤ 0, to `bits` bits (52: ~2e-15
+// relative; fewer for a root that only places an output grid): Alefeld,
 // Potra and Shi's TOMS 748 (Boost.Math), which never leaves the bracket. Used by the algebraic oracle
 // and for the phase-end guesses that set every solver's output grid. It takes 8 and 23 evaluations of
 // the bed for the default curve's peak and unloading end, where the Illinois variant of regula falsi
 // took 13 and 35: the bed near the unloading threshold is a sum of (λk − λ)^{3/2} terms that end one
 // by one, on which regula falsi creeps.
 template <class F>
-double bracketed_root(F&& f, double a, double b, double fa, double fb) {
+double bracketed_root(F&& f, double a, double b, double fa, double fb, int bits = 52) {
     if (fa == 0.0) return a;
     if (fb == 0.0) return b;
     if (!((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)))
@@ -29,7 +30,7 @@ double bracketed_root(F&& f, double a, double b, double fa, double fb) {
     }
     std::uintmax_t iterations = 200;
     const auto bracket = boost::math::tools::toms748_solve(f, a, b, fa, fb,
-                                                           boost::math::tools::eps_tolerance<double>(52), iterations);
+                                                           boost::math::tools::eps_tolerance<double>(bits), iterations);
     return 0.5 * (bracket.first + bracket.second);
 }
 
