@@ -43,7 +43,9 @@ TEST_CASE("screen: same table with 1 and 2 threads, a bad row is reported and th
 
 TEST_CASE("screen: SIGINT leaves a .partial table, no final table, exit 130", "[cli][screen]") {
     Scratch scratch("screen_interrupt");
-    const auto grid = scratch.write("grid.toml", grid_text("yield_pressure = { from = \"50 MPa\", to = \"150 MPa\", steps = 2000 }"));
+    // Rows enough to outlast the second before the signal many times over (2000 rows took under a second
+    // on two threads once the cohort-wise march ran in lanes).
+    const auto grid = scratch.write("grid.toml", grid_text("yield_pressure = { from = \"50 MPa\", to = \"150 MPa\", steps = 40000 }"));
     const auto out = scratch.dir / "t.csv";
     const Run r = run_granpress("screen --grid " + quoted(grid.string()) + " --threads 2 --out " + quoted(out.string()) +
                                     " 2>" + quoted((scratch.dir / "screen.err").string()) + " & pid=$!; sleep 1; kill -INT $pid; wait $pid; exit $?",
@@ -54,7 +56,7 @@ TEST_CASE("screen: SIGINT leaves a .partial table, no final table, exit 130", "[
     REQUIRE(fs::exists(out.string() + ".partial"));
     const auto partial = io::read_csv(out.string() + ".partial");
     CHECK(partial.cells.size() > 0);
-    CHECK(partial.cells.size() < 2000);
+    CHECK(partial.cells.size() < 40000);
 }
 
 TEST_CASE("screen --dem-check runs DEM beside the medium on the extreme rows", "[cli][screen][long]") {

@@ -60,6 +60,7 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
     for (LaneArray* a : {&distance_, &cosine_, &sine_, &inverse_distance_, &inverse_cosine2_, &initial_tangent_})
         a->assign(slots, 1.0);
     weight_.assign(slots, 0.0);
+    orientation_.assign(slots, 0);
     touch_stretch_.assign(slots, none);
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = slot_[k];
@@ -71,6 +72,7 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
         inverse_cosine2_[i] = g.inverse_cosine2;
         initial_tangent_[i] = g.initial_tangent;
         weight_[i] = model.cohorts[k].weight;
+        orientation_[i] = model.cohorts[k].orientation;
         touch_stretch_[i] = model.cohorts[k].touch_stretch;
     }
     for (LaneArray* a : {&max_overlap_, &branch_radius_, &branch_plastic_, &reloading_root_}) a->assign(slots, 0.0);
@@ -84,6 +86,7 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
     checkpoint_count_.assign(n, 0);
     checkpointed_.reserve(n);
     full_.assign(static_cast<std::size_t>(problem.size()), 0.0);
+    orientations_.resize(model.orientation_cosines.size());
     node_points_.resize(model.orientation_cosines.size());
     previous_points_.resize(model.orientation_cosines.size());
     // Events in one scan interval are few (a cohort switches at most a few times in it): room for
@@ -374,10 +377,18 @@ CohortPaths::Pack CohortPaths::pack(std::size_t index) const {
             {load_lanes(max_overlap_, i), {load_lanes(branch_radius_, i), load_lanes(branch_plastic_, i)}}};
 }
 
-// The lanes compute orientation_points' kinematics for their own c: the same doubles as the nodes'.
-[[gnu::always_inline]] inline BasicCohortPoint<Lanes> CohortPaths::pack_point(const Pack& pk, double stretch,
-                                                                            BasicOrientationPoint<Lanes>& at) const {
-    at = orientation_point(Lanes(stretch), pk.cosine, pk.sine);
+// Each lane takes its orientation node's kinematics from `points` (orientation_points at the stretch):
+// gathered, they cost less than the root and four divisions of computing them lane by lane.
+[[gnu::always_inline]] inline BasicCohortPoint<Lanes> CohortPaths::pack_point(
+    const Pack& pk, const std::vector<OrientationPoint>& points, BasicOrientationPoint<Lanes>& at) const {
+    const OrientationPoint* node = points.data();
+    const std::int32_t* j = orientation_.data() + pk.first;
+    at.cosine = pk.cosine;
+    at.factor = Lanes([&](auto l) { return node[j[l]].factor; });
+    at.closed = Lanes([&](auto l) { return node[j[l]].closed; });
+    at.factor_rate = Lanes([&](auto l) { return node[j[l]].factor_rate; });
+    at.cos_theta = Lanes([&](auto l) { return node[j[l]].cos_theta; });
+    at.sin_theta = Lanes([&](auto l) { return node[j[l]].sin_theta; });
     const PairLanes& q = *pk.pair;
     return detail::cohort_point<false>(q.law, q.cap, q.tangential, q.contact_distance, pk.distance, pk.history, at);
 }
@@ -397,10 +408,10 @@ CohortPaths::Pack CohortPaths::pack(std::size_t index) const {
     if (direction_ < 0.0) {
         const LaneMask unknown = isnan(from_overlap);
         const Lanes overlap_from = any(unknown) ? select(unknown, cohort_overlap(g, from), from_overlap) : from_overlap;
-        // stick_panels lane by lane: 1 + ⌊|Δλ|/0.005⌋; a lane with another count than the first takes the scalar path.
-        const Lanes span = abs(target - from) / 0.005;
+        // Every slot's state is at the same stretch (each sweep leaves all of them at its node): one panel
+        // count for the pack, stick_panels' own; a lane elsewhere would take the scalar path.
         const int panels = stick_panels(to - from[0]);
-        general = general || !(span >= panels - 1.0 && span < static_cast<double>(panels));
+        general = general || from != Lanes(from[0]);
         const LaneBranches branches{
             select(pk.history.max_overlap > q.law.yield_overlap,
                    select(pk.history.max_overlap < q.law.max_plastic_overlap, pk.history.max_overlap,
@@ -486,7 +497,7 @@ BedSample CohortPaths::advance(double stretch) {
     node_points_stretch_ = stretch;
     node_ = stretch;
     // Without friction a cohort has no state along the interval: the bed at the node is all there is.
-    if (!frictional_) return bed_from(stretch, advances_);
+    if (!frictional_) return bed_from(stretch, node_points_, advances_);
     std::swap(state_, start_);
     const Lanes to(stretch), not_kept(none);
     const double stick = static_cast<double>(TangentialMode::stick);
@@ -507,7 +518,7 @@ BedSample CohortPaths::advance(double stretch) {
             const Pack pk = pack(b);
             const PairLanes& q = *pk.pair;
             BasicOrientationPoint<Lanes> at;
-            const BasicCohortPoint<Lanes> p = pack_point(pk, stretch, at);
+            const BasicCohortPoint<Lanes> p = pack_point(pk, node_points_, at);
             advances_ += count(live);
             // As settle(): a cap ahead, or (unloading) contact loss in the interval, takes the general path.
             const Lanes cap = load_lanes(cap_, i), contact_end = load_lanes(contact_end_, i);
@@ -567,11 +578,12 @@ BedSample CohortPaths::advance(double stretch) {
 }
 
 BedSample CohortPaths::bed_at(double stretch) const {
+    orientation_points(model_, stretch, orientations_);
     long evaluated = 0;
-    return bed_from(stretch, evaluated);
+    return bed_from(stretch, orientations_, evaluated);
 }
 
-BedSample CohortPaths::bed_from(double stretch, long& evaluated) const {
+BedSample CohortPaths::bed_from(double stretch, const std::vector<OrientationPoint>& points, long& evaluated) const {
     const double min_stretch = std::min(min_stretch_, stretch);
     const Lanes at_stretch(stretch);
     const double stick = static_cast<double>(TangentialMode::stick);
@@ -589,7 +601,7 @@ BedSample CohortPaths::bed_from(double stretch, long& evaluated) const {
         const Pack pk = pack(b);
         const PairLanes& q = *pk.pair;
         BasicOrientationPoint<Lanes> at;
-        const BasicCohortPoint<Lanes> p = pack_point(pk, stretch, at);
+        const BasicCohortPoint<Lanes> p = pack_point(pk, points, at);
         count_live += count(live);
         Lanes tangential = 0.0;
         LaneMask general(false), sliding_mode(false);
@@ -620,9 +632,10 @@ BedSample CohortPaths::bed_from(double stretch, long& evaluated) const {
         for (std::size_t l = 0; l < lane_count; ++l) {
             if (!general[l]) continue;
             const std::size_t k = static_cast<std::size_t>(cohort_[i + l]);
-            const CohortPoint point = evaluate(k, stretch);
+            const Cohort& c = model_.cohorts[k];
+            const CohortPoint point = evaluate_cohort_in_phase(*terms_[k].pair, c, problem_.history(k), points[c.orientation]);
             const State s = state_at(k, stretch);
-            sums.add_scalar(model_.cohorts[k], point, tangential_force(k, s, stretch, point),
+            sums.add_scalar(c, point, tangential_force(k, s, stretch, point),
                             s.mode != TangentialMode::stick);
         }
     }

@@ -115,15 +115,16 @@ private:
 
     // The lanes: a pack of cohorts at once, lane by lane the scalar path's doubles.
     Pack pack(std::size_t index) const;
-    BasicCohortPoint<Lanes> pack_point(const Pack& pk, double stretch, BasicOrientationPoint<Lanes>& at) const;
+    BasicCohortPoint<Lanes> pack_point(const Pack& pk, const std::vector<OrientationPoint>& points,
+                                       BasicOrientationPoint<Lanes>& at) const;
     // stick_value of each lane from the state (from, value, from_overlap) to `to`, where the point is
     // `p` and s(λ, c) is `factor_to`; lanes the lanes cannot take (a different panel count) join `general`.
     Lanes stick_values(const Pack& pk, const Lanes& from, const Lanes& value, const Lanes& from_overlap, double to,
                        const BasicCohortPoint<Lanes>& p, const Lanes& factor_to, LaneMask& general) const;
     BedSample finish(BedSample sample, double active, double stretch) const;
-    // The bed at `stretch`, a stretch of the interval last advanced; counts the cohorts it evaluates
-    // into `evaluated`.
-    BedSample bed_from(double stretch, long& evaluated) const;
+    // The bed at `stretch`, a stretch of the interval last advanced, from the orientation nodes there;
+    // counts the cohorts it evaluates into `evaluated`.
+    BedSample bed_from(double stretch, const std::vector<OrientationPoint>& points, long& evaluated) const;
     bool apart(std::size_t k, double stretch) const { return stretch > apart_[slot_[k]] + 1e-12; }
 
     const MediumModel& model_;
@@ -140,6 +141,7 @@ private:
     std::vector<std::uint32_t> slot_;     // of each cohort
     std::vector<std::int32_t> cohort_;    // of each slot (−1: padding)
     std::vector<std::uint32_t> pack_pair_;
+    std::vector<std::int32_t> orientation_;  // of each slot: its node in the orientation points
     std::vector<PairLanes> pair_lanes_;
     // Per slot, fixed: r, c, b, weight, λ at first touch, and tan θ(δ)'s constants (CohortGeometry).
     LaneArray distance_, cosine_, sine_, weight_, touch_stretch_, inverse_distance_, inverse_cosine2_,
@@ -160,6 +162,8 @@ private:
     LaneArray has_checkpoints_;                // per slot: 1 for those
     std::vector<double> full_;  // a full-length problem state for the problem's per-cohort decisions
     std::vector<double> breakpoints_ahead_;
+    // The orientation nodes at the stretch of the sweep in progress (bed_at): scratch.
+    mutable std::vector<OrientationPoint> orientations_;
     // The orientation nodes of the last two nodes swept (advance, begin_phase), and the stretches they
     // are at (NaN: none yet): the scalar path's unloading increments between them take s(λ, c) from here.
     std::vector<OrientationPoint> node_points_, previous_points_;
