@@ -140,7 +140,7 @@ inline std::pair<Real, Real> roots_above(const Real& touching, const Real& from,
 // (≤ 1e-12 measured), halve the cost for the cohorts that stick for many intervals. Lanes take each
 // rule only if one of them needs it; `evaluations` counts the integrand's evaluations lane by lane.
 template <class Real>
-inline Real stick_piece(const BasicCohortGeometry<Real>& g, const Real& stiffness_per_radius, const Real& root_radius,
+[[gnu::always_inline]] inline Real stick_piece(const BasicCohortGeometry<Real>& g, const Real& stiffness_per_radius, const Real& root_radius,
                         const Real& touching, const Real& from, const Real& to, int panels, long& evaluations) {
     using Mask = MaskOf<Real>;
     const auto [w1, w2] = roots_above(touching, from, to);
@@ -227,7 +227,7 @@ struct LaneBranches {
 // (added to 0, as there: the same doubles); a lane that crosses δm or δe on the way (a few per phase)
 // takes `scalar(l)`, the function above for its cohort.
 template <class ScalarIncrement>
-inline Lanes loading_stick_increment(const BasicCohortGeometry<Lanes>& g, const LaneBranches& b,
+[[gnu::always_inline]] inline Lanes loading_stick_increment(const BasicCohortGeometry<Lanes>& g, const LaneBranches& b,
                                      const Lanes& stiffness_per_radius, const Lanes& from, const Lanes& to, int panels,
                                      long& evaluations, ScalarIncrement&& scalar) {
     const LaneMask on_reloading = from < b.reloading_end;
