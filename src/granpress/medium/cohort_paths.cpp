@@ -92,6 +92,9 @@ CohortPaths::CohortPaths(const MediumModel& model, CompactionProblem& problem)
     // Events in one scan interval are few (a cohort switches at most a few times in it): room for
     // two per cohort keeps advance() allocation-free.
     checkpoints_.reserve(2 * n + 16);
+    order_.resize(slots);
+    permuted_.resize(slots);
+    permuted_index_.resize(slots);
     breakpoints_ahead_.reserve(4);
 }
 
@@ -205,7 +208,38 @@ void CohortPaths::begin_phase(double stretch, const double* y) {
         // Loading: first touch (events start there); unloading: contact loss (events end there).
         if (std::isfinite(l) && contact == (direction_ > 0.0) && direction_ * (l - stretch) > 0.0) contact_end_[i] = l;
     }
+    if (direction_ > 0.0) {
+        // Unloading: a cohort is live until it comes apart (apart_), so each pair type's slots go in
+        // that order, latest first; padding (−∞) stays last. Most of an unloaded bed is apart, and a pack
+        // costs the same with one live lane as with all of them.
+        for (std::size_t j = 0; j < order_.size(); ++j) order_[j] = static_cast<std::uint32_t>(j);
+        for (std::size_t first = 0; first < order_.size();) {
+            std::size_t end = first;
+            while (end < order_.size() && pack_pair_[end / lane_count] == pack_pair_[first / lane_count]) end += lane_count;
+            std::stable_sort(order_.begin() + static_cast<std::ptrdiff_t>(first),
+                             order_.begin() + static_cast<std::ptrdiff_t>(end),
+                             [&](std::uint32_t a, std::uint32_t b) { return apart_[a] > apart_[b]; });
+            first = end;
+        }
+        permute_slots(order_);
+    }
     start_ = state_;
+}
+
+void CohortPaths::permute_slots(const std::vector<std::uint32_t>& order) {
+    auto permute = [&](auto& values, auto& scratch) {
+        for (std::size_t j = 0; j < order.size(); ++j) scratch[j] = values[order[j]];
+        std::swap(values, scratch);
+    };
+    for (LaneArray* a : {&distance_, &cosine_, &sine_, &weight_, &touch_stretch_, &inverse_distance_,
+                         &inverse_cosine2_, &initial_tangent_, &max_overlap_, &branch_radius_, &branch_plastic_,
+                         &reloading_root_, &cap_, &contact_end_, &apart_, &has_checkpoints_, &state_.stretch,
+                         &state_.value, &state_.mode, &state_.overlap})
+        permute(*a, permuted_);
+    permute(orientation_, permuted_index_);
+    permute(cohort_, permuted_index_);
+    for (std::size_t j = 0; j < cohort_.size(); ++j)
+        if (cohort_[j] >= 0) slot_[static_cast<std::size_t>(cohort_[j])] = static_cast<std::uint32_t>(j);
 }
 
 bool CohortPaths::find_event(std::size_t k, const State& s, double end, const CohortPoint& at_end, Event& event,

@@ -126,6 +126,9 @@ private:
     // counts the cohorts it evaluates into `evaluated`.
     BedSample bed_from(double stretch, const std::vector<OrientationPoint>& points, long& evaluated) const;
     bool apart(std::size_t k, double stretch) const { return stretch > apart_[slot_[k]] + 1e-12; }
+    // Reorders the slots of each pair type's packs by `order` (a permutation of all slots that keeps
+    // every pack's pair type): every per-slot array below moves with them.
+    void permute_slots(const std::vector<std::uint32_t>& order);
 
     const MediumModel& model_;
     CompactionProblem& problem_;
@@ -136,8 +139,9 @@ private:
     double min_stretch_ = 1.0;  // as CompactionProblem's: the smallest λ before this phase
     double node_ = 1.0;         // the end of the interval last advanced
 
-    // The lanes' layout: each pair type's cohorts in model order, padded to whole packs by slots that
-    // never touch.
+    // The lanes' layout: each pair type's cohorts in model order (on unloading, in the order they come
+    // apart, so that the packs still in contact stay full), padded to whole packs by slots that never
+    // touch. Every per-slot array is listed in permute_slots().
     std::vector<std::uint32_t> slot_;     // of each cohort
     std::vector<std::int32_t> cohort_;    // of each slot (−1: padding)
     std::vector<std::uint32_t> pack_pair_;
@@ -160,6 +164,9 @@ private:
     std::vector<std::uint32_t> first_checkpoint_, checkpoint_count_;
     std::vector<std::uint32_t> checkpointed_;  // the cohorts with checkpoints in the interval
     LaneArray has_checkpoints_;                // per slot: 1 for those
+    std::vector<std::uint32_t> order_;          // permute_slots' scratch
+    LaneArray permuted_;
+    std::vector<std::int32_t> permuted_index_;
     std::vector<double> full_;  // a full-length problem state for the problem's per-cohort decisions
     std::vector<double> breakpoints_ahead_;
     // The orientation nodes at the stretch of the sweep in progress (bed_at): scratch.
