@@ -156,7 +156,11 @@ double loading_end(const Evaluator& e, const CurveRequest& request, double start
         throw InputError(fmt::format("target pressure {:.4g} MPa cannot be reached: the model gives {:.4g} MPa at "
                                      "D = {:g}, the highest density it represents",
                                      target * 1e-6, (f_floor + target) * 1e-6, max_modelled_density));
-    return bracketed_root(f, floor, start_stretch, f_floor, f(start_stretch), bits);
+    // A guess (bits < 52) lies past the target, never short of it: the grid's last node is then beyond the
+    // stop, which every solver locates before it, and the phase has the same number of points whichever
+    // way the last bits of its sums round.
+    return bracketed_root(f, floor, start_stretch, f_floor, f(start_stretch), bits,
+                          bits < 52 ? BracketEnd::side_of_a : BracketEnd::middle);
 }
 
 }  // namespace
@@ -173,7 +177,8 @@ double unloading_end_stretch(const MediumModel& model, const DieColumn& die, dou
     const double at_peak = g(peak_stretch), at_start = g(1.0);
     if (at_peak <= 0.0) return peak_stretch;
     if (at_start > 0.0) return 1.0;
-    return bracketed_root(g, peak_stretch, 1.0, at_peak, at_start, bits);
+    return bracketed_root(g, peak_stretch, 1.0, at_peak, at_start, bits,
+                          bits < 52 ? BracketEnd::side_of_b : BracketEnd::middle);  // past the end, as loading_end
 }
 
 Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {

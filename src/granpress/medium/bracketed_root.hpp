@@ -18,8 +18,13 @@ namespace granpress::medium {
 // the bed for the default curve's peak and unloading end, where the Illinois variant of regula falsi
 // took 13 and 35: the bed near the unloading threshold is a sum of (λk − λ)^{3/2} terms that end one
 // by one, on which regula falsi creeps.
+// Which point of the final bracket to return: its middle, or its end on the side of a or of b (the
+// root then lies between it and the other end given, never past it).
+enum class BracketEnd { middle, side_of_a, side_of_b };
+
 template <class F>
-double bracketed_root(F&& f, double a, double b, double fa, double fb, int bits = 52) {
+double bracketed_root(F&& f, double a, double b, double fa, double fb, int bits = 52,
+                      BracketEnd end = BracketEnd::middle) {
     if (fa == 0.0) return a;
     if (fb == 0.0) return b;
     if (!((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0)))
@@ -27,10 +32,13 @@ double bracketed_root(F&& f, double a, double b, double fa, double fb, int bits 
     if (a > b) {
         std::swap(a, b);
         std::swap(fa, fb);
+        if (end != BracketEnd::middle) end = end == BracketEnd::side_of_a ? BracketEnd::side_of_b : BracketEnd::side_of_a;
     }
     std::uintmax_t iterations = 200;
     const auto bracket = boost::math::tools::toms748_solve(f, a, b, fa, fb,
                                                            boost::math::tools::eps_tolerance<double>(bits), iterations);
+    if (end == BracketEnd::side_of_a) return bracket.first;
+    if (end == BracketEnd::side_of_b) return bracket.second;
     return 0.5 * (bracket.first + bracket.second);
 }
 
