@@ -52,7 +52,8 @@ add_compile_options(-ffp-contract=off)
 # (8 doubles with AVX-512, 4 with AVX2; SSE2's 2 without this). A binary built so runs only on CPUs with
 # the builder's instruction set: -DGRANPRESS_NATIVE=OFF for one to copy to other machines. The DEM's
 # results are the same either way; the medium's cohort-wise bed sums run one partial sum per lane, so
-# its curves differ in the last bits (~1e-15 relative) between vector widths.
+# its curves differ in the last bits between vector widths (against one sum over the cohorts in order:
+# at most 1.4e-13 relative, at the unloading end where the pressure is 1e-4 of its peak).
 option(GRANPRESS_NATIVE "Compile for the building machine's CPU (-march=native)" ON)
 if(GRANPRESS_NATIVE)
   add_compile_options(-march=native)
