@@ -135,9 +135,13 @@ void sample(const Evaluator& e, Curve& curve, Phase phase, double from, double t
     }
 }
 
-// loading_end_stretch with the bed of `e` (its histories: those of a reloading bed too).
-double loading_end(const Evaluator& e, const CurveRequest& request, double start_stretch, double min_stretch,
-                   int bits) {
+// Where frictionless loading from `start_stretch` with the bed of `e` (its histories: those of a
+// reloading bed too) reaches the request's target: {the grid guess, the root}. The guess (grid_guess_bits)
+// lies past the target, never short of it: the grid's last node is then beyond the stop, which every
+// solver locates before it, and the phase has the same number of points whichever way the last bits of
+// its sums round. A target density is closed form: both are it.
+std::pair<double, double> loading_ends(const Evaluator& e, const CurveRequest& request, double start_stretch,
+                                       double min_stretch) {
     const MediumModel& model = e.model;
     const double floor = model.settings.initial_density / max_modelled_density;
     if (request.target_density) {
@@ -147,7 +151,8 @@ double loading_end(const Evaluator& e, const CurveRequest& request, double start
         if (*request.target_density <= model.settings.initial_density)
             throw InputError(fmt::format("target density {:g} is not above the initial density {:g}",
                                          *request.target_density, model.settings.initial_density));
-        return model.settings.initial_density / *request.target_density;
+        const double stretch = model.settings.initial_density / *request.target_density;
+        return {stretch, stretch};
     }
     const double target = *request.target_pressure;
     auto f = [&](double l) { return e.upper(l, std::min(min_stretch, l), true) - target; };
@@ -156,29 +161,27 @@ double loading_end(const Evaluator& e, const CurveRequest& request, double start
         throw InputError(fmt::format("target pressure {:.4g} MPa cannot be reached: the model gives {:.4g} MPa at "
                                      "D = {:g}, the highest density it represents",
                                      target * 1e-6, (f_floor + target) * 1e-6, max_modelled_density));
-    // A guess (bits < 52) lies past the target, never short of it: the grid's last node is then beyond the
-    // stop, which every solver locates before it, and the phase has the same number of points whichever
-    // way the last bits of its sums round.
-    return bracketed_root(f, floor, start_stretch, f_floor, f(start_stretch), bits,
-                          bits < 52 ? BracketEnd::side_of_a : BracketEnd::middle);
+    return guess_and_root(f, floor, start_stretch, f_floor, f(start_stretch), grid_guess_bits, BracketEnd::side_of_a);
+}
+
+// Where frictionless unloading from `peak_stretch` falls to `threshold`: {the grid guess, the root}, the
+// guess past the end as loading_ends'.
+std::pair<double, double> unloading_ends(const Evaluator& e, double peak_stretch, double threshold) {
+    auto g = [&](double l) { return e.upper(l, peak_stretch, false) - threshold; };
+    const double at_peak = g(peak_stretch), at_start = g(1.0);
+    if (at_peak <= 0.0) return {peak_stretch, peak_stretch};
+    if (at_start > 0.0) return {1.0, 1.0};
+    return guess_and_root(g, peak_stretch, 1.0, at_peak, at_start, grid_guess_bits, BracketEnd::side_of_b);
 }
 
 }  // namespace
 
-double loading_end_stretch(const MediumModel& model, const CurveRequest& request, const DieColumn& die,
-                           double start_stretch, double min_stretch, int bits) {
-    return loading_end(Evaluator(model, die), request, start_stretch, min_stretch, bits);
+double loading_end_guess(const MediumModel& model, const CurveRequest& request, const DieColumn& die) {
+    return loading_ends(Evaluator(model, die), request, 1.0, 1.0).first;
 }
 
-double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold,
-                             int bits) {
-    const Evaluator e(model, die);
-    auto g = [&](double l) { return e.upper(l, peak_stretch, false) - threshold; };
-    const double at_peak = g(peak_stretch), at_start = g(1.0);
-    if (at_peak <= 0.0) return peak_stretch;
-    if (at_start > 0.0) return 1.0;
-    return bracketed_root(g, peak_stretch, 1.0, at_peak, at_start, bits,
-                          bits < 52 ? BracketEnd::side_of_b : BracketEnd::middle);  // past the end, as loading_end
+double unloading_end_guess(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold) {
+    return unloading_ends(Evaluator(model, die), peak_stretch, threshold).first;
 }
 
 Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
@@ -189,9 +192,8 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
     Curve curve;
     curve.stats.name = "algebraic";
     const Evaluator e(model, request.die);
-    // Each phase ends at its exact root, on the grid of the guess the other solvers take (curve_driver).
-    const double peak = loading_end_stretch(model, request, request.die, 1.0, 1.0);
-    const double peak_guess = loading_end_stretch(model, request, request.die, 1.0, 1.0, grid_guess_bits);
+    // Each phase ends at its root, on the grid of the guess the other solvers take (curve_driver).
+    const auto [peak_guess, peak] = loading_ends(e, request, 1.0, 1.0);
     sample(e, curve, Phase::load, 1.0, peak, peak_guess, 1.0, request.points);
     curve.peak_stretch = peak;
     curve.peak_pressure = curve.points.back().upper_punch_pressure;
@@ -199,14 +201,13 @@ Curve algebraic_curve(const MediumModel& model, const CurveRequest& request) {
     if (!request.unload) return curve;
     // Unloading ends at 1e-4 of the peak (DESIGN 1.6); near λ = 1 every contact has opened.
     const double threshold = unloading_end_fraction * curve.peak_pressure;
-    const double end = unloading_end_stretch(model, request.die, peak, threshold);
-    const double end_guess = unloading_end_stretch(model, request.die, peak, threshold, grid_guess_bits);
+    const auto [end_guess, end] = unloading_ends(e, peak, threshold);
     sample(e, curve, Phase::unload, peak, end, end_guess, peak, request.points);
     curve.unload_end_stretch = end;
     if (!request.reload) return curve;
     Evaluator reloading(model, request.die);
     reloading.reload_from = end;
-    const double reload_end = loading_end(reloading, request, end, peak, 52);
+    const double reload_end = loading_ends(reloading, request, end, peak).second;
     sample(reloading, curve, Phase::reload, end, reload_end, peak, peak, request.points);
     return curve;
 }

@@ -110,18 +110,14 @@ CurvePoint curve_point(Phase phase, double stretch, double initial_density, cons
                        const PunchPressures& punch);
 BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch);
 
-// The stretch where frictionless loading from `start_stretch` reaches the request's target (the
-// target density in closed form, or the target pressure by a bracketed root to `bits` bits); InputError
-// when the target lies beyond D = max_modelled_density.
-double loading_end_stretch(const MediumModel& model, const CurveRequest& request, const DieColumn& die,
-                           double start_stretch, double min_stretch, int bits = 52);
-
-// Where frictionless unloading from `peak_stretch` falls to `threshold` (upper-punch pressure), to `bits` bits.
-double unloading_end_stretch(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold,
-                             int bits = 52);
-
-// Bits for the phase-end guesses that only place the output grids (curve_driver): λ to ~6e-8.
-inline constexpr int grid_guess_bits = 24;
+// The phase-end guesses that place every solver's output grid (phase_grid.hpp): where frictionless
+// loading from D0 reaches the request's target (the target density in closed form, or the target
+// pressure by a bracketed root; InputError when the target lies beyond D = max_modelled_density), and
+// where frictionless unloading from `peak_stretch` falls to `threshold` (upper-punch pressure). Roots to
+// grid_guess_bits (λ to ~6e-8), on the far side of the phase end.
+double loading_end_guess(const MediumModel& model, const CurveRequest& request, const DieColumn& die);
+double unloading_end_guess(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold);
+inline constexpr int grid_guess_bits = 24;  // enough to place a grid; the phases end at their own roots
 
 // Any solver: algebraic (frictionless only), CVODE, Odeint or cohortwise.
 Curve run_curve(const MediumModel& model, const CurveRequest& request, IntegratorKind kind);

@@ -289,7 +289,7 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
     // (If the frictionless bed cannot reach the target, friction may: let the integrator decide.)
     double peak_guess = density_limit;
     try {
-        peak_guess = loading_end_stretch(model, request, request.die, 1.0, 1.0, grid_guess_bits);
+        peak_guess = loading_end_guess(model, request, request.die);
     } catch (const InputError&) {
         if (request.target_density) throw;
     }
@@ -306,7 +306,7 @@ static Curve integrate_curve(const MediumModel& model, const CurveRequest& reque
     curve.unload_end_stretch = load.stretch;
     if (request.unload) {
         const double threshold = unloading_end_fraction * curve.peak_pressure;  // DESIGN 1.6, as in DEM
-        const double end_guess = unloading_end_stretch(model, request.die, load.stretch, threshold, grid_guess_bits);
+        const double end_guess = unloading_end_guess(model, request.die, load.stretch, threshold);
         const PhaseEnd unload = phase_run(Phase::unload, load.stretch, 1.0, end_guess, threshold);
         curve.unload_end_stretch = unload.stretch;
         if (request.reload) {
