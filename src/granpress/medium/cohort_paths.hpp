@@ -93,7 +93,7 @@ private:
     // that the lanes leave to it.
     CohortPoint evaluate(std::size_t k, double stretch) const;
     double stretch_factor_at(std::size_t k, double stretch) const;
-    // The common case of advance(): no cap ahead and no event by `to`. False: take the general path.
+    // The scalar path's common case: no cap ahead and no event by `to`. False: take advance_cohort().
     bool settle(std::size_t k, State& s, double to, const CohortPoint& at_to, double& tangential);
     bool in_contact(std::size_t k, const CohortPoint& p) const;
     double loading_increment(std::size_t k, const State& from, double to, double overlap_to) const;
