@@ -37,20 +37,21 @@ TEST_CASE("bracketed_root: no sign change (or NaN) on the bracket is a Numerical
 TEST_CASE("bracketed_root: a guess on the far side of the root, and the root refined from it", "[medium][root]") {
     using granpress::medium::BracketEnd;
     using granpress::medium::guess_and_root;
+    using granpress::medium::root_bracket;
     auto square = [](double x) { return x * x - 2.0; };
     const double root = std::sqrt(2.0);
     // The ends of the 24-bit bracket on the side of a = 1 (f < 0) and of b = 2: either side of √2, within 2^-23.
-    const double below = bracketed_root(square, 1.0, 2.0, -1.0, 2.0, 24, BracketEnd::side_of_a);
-    const double above = bracketed_root(square, 1.0, 2.0, -1.0, 2.0, 24, BracketEnd::side_of_b);
+    const auto [below, above] = root_bracket(square, 1.0, 2.0, -1.0, 2.0, 24);
     CHECK(below <= root);
     CHECK(above >= root);
     CHECK(above - below < 2.0 * root * std::ldexp(1.0, -23));
     CHECK(above - below > 0.0);  // a bracket, not the root: 24 bits stop early
     // From the reversed bracket the sides follow a and b.
-    CHECK(bracketed_root(square, 2.0, 1.0, 2.0, -1.0, 24, BracketEnd::side_of_a) == above);
-    CHECK(bracketed_root(square, 2.0, 1.0, 2.0, -1.0, 24, BracketEnd::side_of_b) == below);
+    const auto [at_a, at_b] = root_bracket(square, 2.0, 1.0, 2.0, -1.0, 24);
+    CHECK(at_a == above);
+    CHECK(at_b == below);
     // guess_and_root: that guess, and the 52-bit root.
-    for (const auto [a, b] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
+    for (const auto& [a, b] : {std::pair{1.0, 2.0}, std::pair{2.0, 1.0}}) {
         INFO("bracket [" << a << ", " << b << "]");
         const auto [guess, refined] = guess_and_root(square, a, b, square(a), square(b), 24, BracketEnd::side_of_b);
         CHECK(guess == (b > a ? above : below));

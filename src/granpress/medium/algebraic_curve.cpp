@@ -117,6 +117,9 @@ struct Evaluator {
     }
 };
 
+// Bits of the phase-end guesses (loading_end_guess, unloading_end_guess).
+constexpr int grid_guess_bits = 24;
+
 // Output from `from` to `to` on the scan grid every solver uses (phase_grid.hpp: spaced for the
 // phase-end guess `grid_end`, ending at `to`), so that the solvers' curves compare point by point;
 // the work by the trapezoid rule on the grid's nodes.

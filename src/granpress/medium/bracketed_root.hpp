@@ -11,12 +11,13 @@
 
 namespace granpress::medium {
 
-// Which point of a root's final bracket to take: its middle, or its end on the side of a or of b (the
-// root then lies between it and the other end given, never past it).
-enum class BracketEnd { middle, side_of_a, side_of_b };
+// Which end of a root's final bracket a guess takes: on the side of a or of b (the root then lies
+// between it and the other end, never past it).
+enum class BracketEnd { side_of_a, side_of_b };
 
-// Root of a continuous function on a bracket [a, b] with f(a)·f(b) ≤ 0, to `bits` bits (52: ~2e-15
-// relative; fewer for a root that only places an output grid): Alefeld, Potra and Shi's TOMS 748
+// The final bracket of a root of a continuous function on [a, b] with f(a)·f(b) ≤ 0, to `bits` bits
+// (52: ~2e-15 relative; fewer for a root that only places an output grid), ordered as given (first on
+// the side of a), and its middle, bracketed_root: Alefeld, Potra and Shi's TOMS 748
 // (Boost.Math), which never leaves the bracket. Used by the algebraic oracle and for the phase-end
 // guesses that set every solver's output grid. It takes 8 and 23 evaluations of the bed for the default
 // curve's peak and unloading end, where the Illinois variant of regula falsi took 13 and 35: the bed near
@@ -31,21 +32,17 @@ std::pair<double, double> root_bracket(F&& f, double a, double b, double fa, dou
     const auto bracket =
         a < b ? boost::math::tools::toms748_solve(f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(bits), iterations)
               : boost::math::tools::toms748_solve(f, b, a, fb, fa, boost::math::tools::eps_tolerance<double>(bits), iterations);
-    // Ordered as the bracket given: first on the side of a.
     return a < b ? bracket : std::pair{bracket.second, bracket.first};
 }
 
 template <class F>
-double bracketed_root(F&& f, double a, double b, double fa, double fb, int bits = 52,
-                      BracketEnd end = BracketEnd::middle) {
-    const auto [at_a, at_b] = root_bracket(f, a, b, fa, fb, bits);
-    if (end == BracketEnd::side_of_a) return at_a;
-    if (end == BracketEnd::side_of_b) return at_b;
+double bracketed_root(F&& f, double a, double b, double fa, double fb) {
+    const auto [at_a, at_b] = root_bracket(f, a, b, fa, fb, 52);
     return 0.5 * (at_a + at_b);
 }
 
-// The `bits`-bit guess at `end` (the double bracketed_root gives) and the 52-bit root, which refines
-// the guess's bracket instead of starting again: {guess, root}.
+// The `bits`-bit guess, the end of root_bracket's bracket at `end`, and the 52-bit root, which refines
+// that bracket instead of starting again: {guess, root}.
 template <class F>
 std::pair<double, double> guess_and_root(F&& f, double a, double b, double fa, double fb, int bits, BracketEnd end) {
     const auto [at_a, at_b] = root_bracket(f, a, b, fa, fb, bits);

@@ -557,7 +557,8 @@ BedSample CohortPaths::advance(double stretch) {
             // As settle(): a cap ahead, or (unloading) contact loss in the interval, takes the general path.
             const Lanes cap = load_lanes(cap_, i), contact_end = load_lanes(contact_end_, i);
             general = live && isfinite(cap) && direction_ * (cap - from) > 0.0 && direction_ * (cap - to) <= 0.0;
-            const LaneMask contact = p.overlap > contact::touching_overlap(q.law, pk.history);
+            const Lanes touching = contact::touching_overlap(q.law, pk.history);
+            const LaneMask contact = p.overlap > touching;
             if (direction_ > 0.0) general = general || (live && !contact && isfinite(contact_end) && contact_end > from);
             const LaneMask sticking = mode == stick;
             Lanes tangential = 0.0;
@@ -572,7 +573,7 @@ BedSample CohortPaths::advance(double stretch) {
             if (any(live && sticking)) {
                 const Lanes v = stick_values(pk, from, value, from_overlap, stretch, p, at.factor, general);
                 const Lanes limit = direction_ < 0.0 ? q.tangential.friction * p.normal.force
-                                                     : q.limit_per_overlap * (p.overlap - contact::touching_overlap(q.law, pk.history));
+                                                     : q.limit_per_overlap * (p.overlap - touching);
                 general = general || (live && sticking && contact && (v > limit || v < -limit));
                 new_value = select(live && sticking, v, value);
                 tangential = select(live && sticking && contact, direction_ < 0.0 ? v : p.tangential_stiffness * v,

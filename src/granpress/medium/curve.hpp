@@ -99,7 +99,6 @@ inline constexpr double max_modelled_density = 1.5;
 // InputError if the material has friction (use an integrator) or the target is unreachable.
 Curve algebraic_curve(const MediumModel& model, const CurveRequest& request);
 
-// The frictionless bed at stretch λ after the stretch had fallen to min_stretch (≤ λ).
 template <class Real>
 struct BasicBedStress;
 using BedStress = BasicBedStress<double>;
@@ -108,16 +107,17 @@ using BedStress = BasicBedStress<double>;
 // from the die column. Every solver builds its points here.
 CurvePoint curve_point(Phase phase, double stretch, double initial_density, const BedStress& bed,
                        const PunchPressures& punch);
+// The frictionless bed at stretch λ after the stretch had fallen to min_stretch (≤ λ).
 BedStress frictionless_bed(const MediumModel& model, double stretch, double min_stretch);
 
 // The phase-end guesses that place every solver's output grid (phase_grid.hpp): where frictionless
 // loading from D0 reaches the request's target (the target density in closed form, or the target
 // pressure by a bracketed root; InputError when the target lies beyond D = max_modelled_density), and
 // where frictionless unloading from `peak_stretch` falls to `threshold` (upper-punch pressure). Roots to
-// grid_guess_bits (λ to ~6e-8), on the far side of the phase end.
+// 24 bits (λ to ~6e-8: enough to place a grid; the phases end at their own roots), on the far side of
+// the phase end.
 double loading_end_guess(const MediumModel& model, const CurveRequest& request, const DieColumn& die);
 double unloading_end_guess(const MediumModel& model, const DieColumn& die, double peak_stretch, double threshold);
-inline constexpr int grid_guess_bits = 24;  // enough to place a grid; the phases end at their own roots
 
 // Any solver: algebraic (frictionless only), CVODE, Odeint or cohortwise.
 Curve run_curve(const MediumModel& model, const CurveRequest& request, IntegratorKind kind);
